@@ -1,0 +1,90 @@
+# One entry point for students, instructors and maintainers.
+#   make lab    set up .venv (first time only) and open the course in JupyterLab
+#   make test   set up and run every test: lint, unit/property/doctests, notebooks, book, browser
+#   make book   build the static book into book/_build/html (offline)
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := help
+
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+PY     := $(BIN)/python
+STAMP  := $(VENV)/.sdofkit-installed
+NPM_STAMP := book/node_modules/.sdofkit-installed
+BOOK_OUT  := book/_build/html
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--ServerApp.allow_root=True,)
+PYTEST    := $(PY) -m pytest -p no:cacheprovider
+
+.PHONY: help env lab test lint unit nbval book book-one book-assets book-test browser bench execute clean
+
+help:
+	@echo "make lab      set up the environment and open the course in JupyterLab"
+	@echo "make test     run every test (lint, unit, notebooks, book, browser)"
+	@echo "make book     build the static book into $(BOOK_OUT)"
+	@echo "make execute  re-run every notebook in place (after editing a lecture)"
+	@echo "make bench    run the benchmark scripts and print their tables"
+
+# The environment is rebuilt only when pyproject.toml changes.
+$(STAMP): pyproject.toml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[lab,test,book]"
+	@touch $(STAMP)
+
+env: $(STAMP)
+
+lab: env
+	$(BIN)/jupyter lab $(ROOT_FLAG) notebooks/index.ipynb
+
+test: env lint unit nbval book book-test browser
+	@echo "make test: every suite passed"
+
+lint: env
+	$(BIN)/ruff check sdofkit tests benchmarks notebooks book/conf.py
+
+unit: env
+	$(PYTEST) tests --ignore=tests/integration --doctest-modules sdofkit
+
+nbval: env
+	$(PYTEST) --nbval notebooks --nbval-sanitize-with tests/nbval_sanitize.cfg
+
+execute: env
+	MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.timeout=600 notebooks/*.ipynb
+
+# MathJax, require.js and the widget manager come from the npm registry (locked versions)
+# and are copied beside the book, so that a built page needs no CDN.
+$(NPM_STAMP): book/package.json book/package-lock.json
+	npm ci --prefix book --no-audit --no-fund --loglevel=error
+	@touch $(NPM_STAMP)
+
+VENDOR_STAMP := book/_vendor/.copied
+$(VENDOR_STAMP): $(NPM_STAMP)
+	rm -rf book/_vendor && mkdir -p book/_vendor/mathjax
+	cp -r book/node_modules/mathjax/es5/. book/_vendor/mathjax/
+	cp book/node_modules/requirejs/require.js book/_vendor/require.js
+	cp book/node_modules/@jupyter-widgets/html-manager/dist/embed-amd.js book/_vendor/embed-amd.js
+	@touch $(VENDOR_STAMP)
+
+book-assets: $(VENDOR_STAMP)
+
+# One chapter alone, for fast iteration while writing it: make book-one NB=04_free_vibration
+book-one: env book-assets
+	SDOFKIT_BOOK_ONLY=$(NB) $(BIN)/sphinx-build -W --keep-going -q -b html -c book notebooks book/_build/one-$(NB)
+
+book: env book-assets
+	$(BIN)/sphinx-build -W --keep-going -q -b html -c book notebooks $(BOOK_OUT)
+	@echo "book: $(BOOK_OUT)/index.html ($$(du -sh $(BOOK_OUT) | cut -f1))"
+
+book-test: env
+	$(PYTEST) tests/integration/test_book_offline.py tests/integration/test_book_browser.py
+
+browser: env
+	$(PYTEST) tests/integration/test_lab_browser.py
+
+bench: env
+	@for f in benchmarks/bench_*.py; do echo "== $$f"; $(PY) $$f; done
+
+clean:
+	rm -rf book/_build book/_vendor jupyter_execute .pytest_cache .hypothesis artifacts

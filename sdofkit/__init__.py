@@ -1,0 +1,33 @@
+"""sdofkit: the single-degree-of-freedom toolkit behind the dynamics-of-structures course.
+
+One module per concept (see the course home page for the plan of the whole course):
+
+============  ==========================================================================
+module        concept
+============  ==========================================================================
+``system``    :class:`SDOF`, the system m·ü + c·u̇ + k·u = p(t) and its derived quantities
+``free``      free vibration in closed form, amplitude and phase, energy
+``results``   :class:`Response`, the result of every time simulation
+``plotting``  plot helpers: data in, axes out
+``widgets``   live explorers for JupyterLab and their stand-ins for the static book
+============  ==========================================================================
+
+Names follow the lecture's symbols (``wn`` for ωn in rad/s, ``fn`` in Hz, ``zeta`` for ζ,
+``beta`` for β = ω/ωn); argument order is system, time (or frequency), excitation, initial
+conditions, options. Bad input raises ``ValueError`` naming the argument.
+"""
+
+from .free import amplitude_phase, free_response, mechanical_energy
+from .results import Response
+from .system import SDOF
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "SDOF",
+    "Response",
+    "amplitude_phase",
+    "free_response",
+    "mechanical_energy",
+]
+# Each later chapter's module adds its public names below, in a block of its own.

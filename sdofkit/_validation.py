@@ -1,0 +1,112 @@
+"""Argument checks shared by every module.
+
+Each public function of sdofkit checks its arguments first, through one private helper
+of its own module that calls these primitives. Every failure is a ``ValueError`` whose
+message names the argument, the value received and the rule it broke, so that a student
+who passes ``m=-1`` reads ``m must be > 0, got -1`` rather than finding a NaN later.
+"""
+
+from __future__ import annotations
+
+import math
+from numbers import Real
+
+import numpy as np
+
+__all__ = [
+    "as_1d_finite",
+    "as_time_array",
+    "finite_scalar",
+    "nonnegative",
+    "positive",
+    "same_length",
+]
+
+
+def _show(value: object) -> str:
+    """Short text for a value in an error message."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def finite_scalar(name: str, value: object) -> float:
+    """Return ``value`` as a finite float, or raise ``ValueError`` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, Real | np.number):
+        try:
+            value = float(value)  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be a real number, got {_show(value)}") from None
+    number = float(value)  # type: ignore[arg-type]
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be finite, got {_show(value)}")
+    return number
+
+
+def positive(name: str, value: object) -> float:
+    """Return ``value`` as a finite float > 0, or raise ``ValueError`` naming ``name``."""
+    number = finite_scalar(name, value)
+    if number <= 0.0:
+        raise ValueError(f"{name} must be > 0, got {_show(value)}")
+    return number
+
+
+def nonnegative(name: str, value: object) -> float:
+    """Return ``value`` as a finite float >= 0, or raise ``ValueError`` naming ``name``."""
+    number = finite_scalar(name, value)
+    if number < 0.0:
+        raise ValueError(f"{name} must be >= 0, got {_show(value)}")
+    return number
+
+
+def as_1d_finite(name: str, values: object, *, min_size: int = 1) -> np.ndarray:
+    """Return ``values`` as a 1-D float array of finite numbers with at least ``min_size``."""
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of real numbers, got {_show(values)}") from None
+    if array.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D array, got an array of shape {array.shape}")
+    if array.size < min_size:
+        raise ValueError(
+            f"{name} must hold at least {min_size} value{'s' if min_size > 1 else ''}, "
+            f"got {array.size}"
+        )
+    if not np.all(np.isfinite(array)):
+        bad = int(np.flatnonzero(~np.isfinite(array))[0])
+        raise ValueError(f"{name} must be finite, got {array[bad]} at index {bad}")
+    return array
+
+
+def as_time_array(
+    name: str, values: object, *, min_size: int = 1, uniform: bool = False, rtol: float = 1e-6
+) -> np.ndarray:
+    """Return a 1-D, finite, strictly increasing time array [s].
+
+    With ``uniform=True`` the steps must also be equal to within ``rtol`` of the mean step.
+    """
+    t = as_1d_finite(name, values, min_size=min_size)
+    if t.size > 1:
+        steps = np.diff(t)
+        if np.any(steps <= 0.0):
+            bad = int(np.flatnonzero(steps <= 0.0)[0])
+            raise ValueError(
+                f"{name} must be strictly increasing, but {name}[{bad + 1}] = {t[bad + 1]} "
+                f"follows {name}[{bad}] = {t[bad]}"
+            )
+        if uniform:
+            dt = (t[-1] - t[0]) / (t.size - 1)
+            worst = float(np.max(np.abs(steps - dt)))
+            if worst > rtol * dt:
+                raise ValueError(
+                    f"{name} must be uniformly spaced (steps equal within {rtol:g} relative), "
+                    f"but a step differs from the mean step {dt:g} s by {worst:g} s"
+                )
+    return t
+
+
+def same_length(name_a: str, a: np.ndarray, name_b: str, b: np.ndarray) -> None:
+    """Raise ``ValueError`` unless the 1-D arrays ``a`` and ``b`` have the same length."""
+    if a.shape[0] != b.shape[0]:
+        raise ValueError(
+            f"{name_a} and {name_b} must have the same length, got {a.shape[0]} and {b.shape[0]}"
+        )

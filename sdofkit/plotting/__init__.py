@@ -1,0 +1,10 @@
+"""Plotting: every function takes computed data and an optional ``ax``, returns the axes.
+
+Nothing here calls ``plt.show()`` or changes matplotlib's global state (rcParams, style,
+backend). Axis labels read "quantity, symbol [unit]". Each concept has its own private
+module; this package only gathers them.
+"""
+
+from ._time import LABELS, plot_poles, plot_response
+
+__all__ = ["LABELS", "plot_poles", "plot_response"]

@@ -1,0 +1,123 @@
+"""Time histories and the s-plane."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from ..results import Response
+    from ..system import SDOF
+
+__all__ = ["LABELS", "new_axes", "plot_poles", "plot_response"]
+
+#: Axis labels, "quantity, symbol [unit]", for every quantity a Response carries.
+LABELS = {
+    "t": "time, t [s]",
+    "u": "displacement, u [m]",
+    "v": "velocity, u̇ [m/s]",
+    "a": "acceleration, ü [m/s²]",
+    "p": "load, p [N]",
+}
+
+
+def new_axes(ax: Axes | None, **subplot_kw: Any) -> Axes:
+    """Return ``ax``, or the axes of a new pyplot figure (so that a notebook shows it)."""
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt  # imported here: importing sdofkit must not pick a backend
+
+    _, ax = plt.subplots(figsize=(6.4, 3.6), layout="constrained", subplot_kw=subplot_kw)
+    return ax
+
+
+def plot_response(
+    response: Response, quantity: str = "u", ax: Axes | None = None, **kwargs: Any
+) -> Axes:
+    """Draw one quantity of a response against time.
+
+    Parameters
+    ----------
+    response : Response
+        The response to draw.
+    quantity : {"u", "v", "a", "p"}, optional
+        Displacement, velocity, acceleration or load. Default ``"u"``.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure if omitted.
+    **kwargs
+        Passed to :meth:`matplotlib.axes.Axes.plot` (``label`` defaults to the response's).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on, with labelled axes.
+
+    Raises
+    ------
+    ValueError
+        If ``quantity`` is not one of the four, or the response has no load for ``"p"``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sdofkit import SDOF, free_response
+    >>> from sdofkit.plotting import plot_response
+    >>> r = free_response(SDOF(1.0, 40.0, 0.4), np.linspace(0, 5, 200), u0=0.01)
+    >>> ax = plot_response(r)
+    >>> ax.get_xlabel(), ax.get_ylabel()
+    ('time, t [s]', 'displacement, u [m]')
+    """
+    if quantity not in ("u", "v", "a", "p"):
+        raise ValueError(f"quantity must be one of 'u', 'v', 'a', 'p', got {quantity!r}")
+    values = getattr(response, quantity)
+    if values is None:
+        raise ValueError("quantity 'p' needs a response that carries its load")
+    ax = new_axes(ax)
+    kwargs.setdefault("label", response.label or None)
+    ax.plot(response.t, values, **kwargs)
+    ax.set_xlabel(LABELS["t"])
+    ax.set_ylabel(LABELS[quantity])
+    ax.axhline(0.0, color="0.6", lw=0.6, zorder=0)
+    return ax
+
+
+def plot_poles(systems: Iterable[SDOF], ax: Axes | None = None, **kwargs: Any) -> Axes:
+    """Mark the roots of m·s² + c·s + k = 0 of each system in the complex s-plane.
+
+    Parameters
+    ----------
+    systems : iterable of SDOF
+        The systems whose roots to mark.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure if omitted.
+    **kwargs
+        Passed to :meth:`matplotlib.axes.Axes.scatter` (e.g. ``c`` to colour by ζ).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on, real part [rad/s] horizontal, imaginary part [rad/s] vertical.
+
+    Examples
+    --------
+    >>> from sdofkit import SDOF
+    >>> from sdofkit.plotting import plot_poles
+    >>> ax = plot_poles([SDOF.from_wn_zeta(1.0, z) for z in (0.0, 0.5, 2.0)])
+    >>> ax.get_xlabel()
+    'real part, Re(s) [rad/s]'
+    """
+    poles = np.array([s.poles for s in systems])
+    ax = new_axes(ax)
+    colour = kwargs.pop("c", None)
+    if colour is not None:
+        colour = np.repeat(np.asarray(colour), 2)
+    ax.scatter(poles.real.ravel(), poles.imag.ravel(), c=colour, **kwargs)
+    ax.axhline(0.0, color="0.6", lw=0.6, zorder=0)
+    ax.axvline(0.0, color="0.6", lw=0.6, zorder=0)
+    ax.set_xlabel("real part, Re(s) [rad/s]")
+    ax.set_ylabel("imaginary part, Im(s) [rad/s]")
+    return ax

@@ -1,0 +1,211 @@
+"""The single-degree-of-freedom system m·ü + c·u̇ + k·u = p(t)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from ._validation import nonnegative, positive
+
+__all__ = ["SDOF", "Regime"]
+
+Regime = Literal["undamped", "underdamped", "critically damped", "overdamped"]
+
+#: Relative distance from ζ = 1 inside which a system is *called* critically damped.
+#: It only sets the label: every response function is continuous across ζ = 1.
+CRITICAL_RTOL = 1e-12
+
+
+@dataclass(frozen=True)
+class SDOF:
+    r"""A linear single-degree-of-freedom system with viscous damping.
+
+    .. math:: m\,\ddot u(t) + c\,\dot u(t) + k\,u(t) = p(t)
+
+    Parameters
+    ----------
+    m : float
+        Mass, m [kg]; must be > 0.
+    k : float
+        Stiffness, k [N/m]; must be > 0.
+    c : float, optional
+        Viscous damping coefficient, c [N·s/m]; must be >= 0. Default 0 (undamped).
+
+    Notes
+    -----
+    The derived quantities are properties, computed from ``m``, ``k`` and ``c``:
+
+    =========  ===========================  =========  ====================================
+    name       formula                      unit       meaning
+    =========  ===========================  =========  ====================================
+    ``wn``     :math:`\sqrt{k/m}`           rad/s      natural circular frequency ωn
+    ``fn``     :math:`\omega_n / 2\pi`      Hz         natural frequency fn
+    ``Tn``     :math:`2\pi / \omega_n`      s          natural period Tn
+    ``c_cr``   :math:`2 m \omega_n`         N·s/m      critical damping c_cr
+    ``zeta``   :math:`c / c_{cr}`           --         damping ratio ζ
+    ``wd``     :math:`\omega_n\sqrt{1-ζ^2}` rad/s      damped circular frequency ωd (ζ < 1)
+    ``Td``     :math:`2\pi / \omega_d`      s          damped period Td (ζ < 1)
+    =========  ===========================  =========  ====================================
+
+    The object holds no state besides ``m``, ``k`` and ``c``: it is frozen, and every
+    response is computed by a function that takes the system as its first argument.
+
+    Examples
+    --------
+    A box car of 1000 kg on a spring tuned to 1 Hz, 5 % damped.
+
+    >>> from sdofkit import SDOF
+    >>> car = SDOF.from_wn_zeta(wn=2 * 3.141592653589793, zeta=0.05, m=1000.0)
+    >>> round(car.fn, 6), round(car.Tn, 6), car.regime
+    (1.0, 1.0, 'underdamped')
+    >>> round(car.k, 1), round(car.c, 2)
+    (39478.4, 628.32)
+    """
+
+    m: float
+    k: float
+    c: float = 0.0
+
+    def __post_init__(self) -> None:
+        # Validate and normalise to plain floats (frozen: set through object.__setattr__).
+        object.__setattr__(self, "m", positive("m", self.m))
+        object.__setattr__(self, "k", positive("k", self.k))
+        object.__setattr__(self, "c", nonnegative("c", self.c))
+
+    @classmethod
+    def from_wn_zeta(cls, wn: float, zeta: float, m: float = 1.0) -> SDOF:
+        r"""Build a system from its natural frequency and damping ratio.
+
+        .. math:: k = m\,\omega_n^2, \qquad c = 2\,\zeta\,m\,\omega_n
+
+        Parameters
+        ----------
+        wn : float
+            Natural circular frequency, ωn [rad/s]; must be > 0.
+        zeta : float
+            Damping ratio, ζ [-]; must be >= 0.
+        m : float, optional
+            Mass, m [kg]; must be > 0. Default 1.
+
+        Returns
+        -------
+        SDOF
+            The system with ``k = m·wn²`` and ``c = 2·zeta·m·wn``.
+
+        Examples
+        --------
+        >>> from sdofkit import SDOF
+        >>> s = SDOF.from_wn_zeta(50.0, 0.01, m=0.02)
+        >>> round(s.k, 9), round(s.c, 9)
+        (50.0, 0.02)
+        """
+        wn = positive("wn", wn)
+        zeta = nonnegative("zeta", zeta)
+        m = positive("m", m)
+        return cls(m=m, k=m * wn * wn, c=2.0 * zeta * m * wn)
+
+    @classmethod
+    def from_fn_zeta(cls, fn: float, zeta: float, m: float = 1.0) -> SDOF:
+        """Build a system from its natural frequency in hertz and damping ratio.
+
+        Parameters
+        ----------
+        fn : float
+            Natural frequency, fn [Hz]; must be > 0.
+        zeta : float
+            Damping ratio, ζ [-]; must be >= 0.
+        m : float, optional
+            Mass, m [kg]; must be > 0. Default 1.
+
+        Returns
+        -------
+        SDOF
+            The same system as ``SDOF.from_wn_zeta(2*pi*fn, zeta, m)``.
+
+        Examples
+        --------
+        >>> from sdofkit import SDOF
+        >>> round(SDOF.from_fn_zeta(2.0, 0.0).wn, 6)
+        12.566371
+        """
+        return cls.from_wn_zeta(2.0 * math.pi * positive("fn", fn), zeta, m)
+
+    @property
+    def wn(self) -> float:
+        """Natural circular frequency ωn = √(k/m) [rad/s]."""
+        return math.sqrt(self.k / self.m)
+
+    @property
+    def fn(self) -> float:
+        """Natural frequency fn = ωn/(2π) [Hz]."""
+        return self.wn / (2.0 * math.pi)
+
+    @property
+    def Tn(self) -> float:
+        """Natural period Tn = 2π/ωn [s]."""
+        return 2.0 * math.pi / self.wn
+
+    @property
+    def c_cr(self) -> float:
+        """Critical damping c_cr = 2·m·ωn = 2·√(k·m) [N·s/m]."""
+        return 2.0 * math.sqrt(self.k * self.m)
+
+    @property
+    def zeta(self) -> float:
+        """Damping ratio ζ = c/c_cr [-]."""
+        return self.c / self.c_cr
+
+    @property
+    def wd(self) -> float:
+        """Damped circular frequency ωd = ωn·√(1 − ζ²) [rad/s]; only for ζ < 1.
+
+        Raises
+        ------
+        ValueError
+            If the system is critically damped or overdamped (it does not oscillate).
+        """
+        zeta = self.zeta
+        if zeta >= 1.0:
+            raise ValueError(
+                f"wd is defined only for zeta < 1 (an oscillating system), got zeta = {zeta:g}"
+            )
+        # (1 - ζ)(1 + ζ) keeps its digits as ζ approaches 1, where 1 - ζ² would cancel.
+        return self.wn * math.sqrt((1.0 - zeta) * (1.0 + zeta))
+
+    @property
+    def Td(self) -> float:
+        """Damped period Td = 2π/ωd [s]; only for ζ < 1."""
+        return 2.0 * math.pi / self.wd
+
+    @property
+    def regime(self) -> Regime:
+        """``"undamped"``, ``"underdamped"``, ``"critically damped"`` or ``"overdamped"``.
+
+        ζ within a relative 1e-12 of 1 counts as critically damped (so that
+        ``SDOF.from_wn_zeta(wn, 1.0)`` is called critical despite rounding); the response
+        functions do not depend on this label and are continuous across ζ = 1.
+        """
+        zeta = self.zeta
+        if zeta == 0.0:
+            return "undamped"
+        if abs(zeta - 1.0) <= CRITICAL_RTOL:
+            return "critically damped"
+        return "underdamped" if zeta < 1.0 else "overdamped"
+
+    @property
+    def poles(self) -> np.ndarray:
+        r"""The two roots of m·s² + c·s + k = 0 [rad/s], as complex numbers.
+
+        .. math:: s_{1,2} = -\zeta\omega_n \mp \omega_n\sqrt{\zeta^2 - 1}
+
+        Computed without cancellation for large ζ (the small root as k/(m·s_big)).
+        """
+        wn, zeta = self.wn, self.zeta
+        if zeta < 1.0:
+            wd = wn * math.sqrt((1.0 - zeta) * (1.0 + zeta))
+            return np.array([complex(-zeta * wn, -wd), complex(-zeta * wn, wd)])
+        big = -wn * (zeta + math.sqrt((zeta - 1.0) * (zeta + 1.0)))
+        return np.array([complex(big), complex(wn * wn / big)])

@@ -1,0 +1,19 @@
+"""Live explorers for JupyterLab, thin layers over pure functions that compute what is drawn.
+
+Each explorer ``*_explorer(...)`` returns an ipywidgets box with sliders in a live notebook,
+and a precomputed animation (see :func:`standin_animation`) when ``static=True`` or the
+environment variable ``SDOFKIT_STATIC`` is set, as when the static book is built.
+"""
+
+from ._free import FreeFrame, free_explorer_frame, free_explorer_summary, free_vibration_explorer
+from ._standin import STATIC_ENV, is_static, standin_animation
+
+__all__ = [
+    "STATIC_ENV",
+    "FreeFrame",
+    "free_explorer_frame",
+    "free_explorer_summary",
+    "free_vibration_explorer",
+    "is_static",
+    "standin_animation",
+]

@@ -1,0 +1,241 @@
+"""The free-vibration explorer: sliders for ωn, ζ, u0 and v0."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .._validation import finite_scalar, nonnegative, positive
+from ..free import amplitude_phase, free_response
+from ..system import SDOF
+from ._standin import is_static, standin_animation
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["FreeFrame", "free_explorer_frame", "free_explorer_summary", "free_vibration_explorer"]
+
+#: The ζ values of the locus drawn faintly in the s-plane, and of the book's stand-in frames.
+_LOCUS_ZETAS = np.linspace(0.0, 2.0, 401)
+_STANDIN_ZETAS = (0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0, 1.2, 1.5, 2.0)
+
+
+@dataclass(frozen=True, eq=False)
+class FreeFrame:
+    """Everything one view of the free-vibration explorer draws.
+
+    Attributes
+    ----------
+    system : SDOF
+        The system (m = 1 kg).
+    t, u : ndarray
+        Time [s] and displacement [m].
+    envelope : ndarray or None
+        ±C·e^{−ζωn t} [m] when 0 <= ζ < 1 (None otherwise).
+    poles : ndarray
+        The two roots of s² + 2ζωn s + ωn² [rad/s].
+    amplitude, phase : float or None
+        C [m] and φ [rad] of u = C e^{−ζωn t} cos(ωd t − φ) when ζ < 1.
+    """
+
+    system: SDOF
+    t: np.ndarray
+    u: np.ndarray
+    envelope: np.ndarray | None
+    poles: np.ndarray
+    amplitude: float | None
+    phase: float | None
+
+
+def free_explorer_frame(
+    wn: float, zeta: float, u0: float, v0: float, periods: float = 6.0, n: int = 1200
+) -> FreeFrame:
+    """Compute what the free-vibration explorer shows for one slider setting.
+
+    Parameters
+    ----------
+    wn : float
+        Natural circular frequency, ωn [rad/s]; > 0.
+    zeta : float
+        Damping ratio, ζ [-]; >= 0.
+    u0 : float
+        Initial displacement, u0 [m].
+    v0 : float
+        Initial velocity, v0 [m/s].
+    periods : float, optional
+        Length of the window in natural periods Tn. Default 6.
+    n : int, optional
+        Number of time samples. Default 1200.
+
+    Returns
+    -------
+    FreeFrame
+        The response, its envelope, the poles and the amplitude and phase.
+
+    Examples
+    --------
+    >>> from sdofkit.widgets import free_explorer_frame
+    >>> f = free_explorer_frame(wn=2.0, zeta=0.0, u0=0.0, v0=2.0)
+    >>> round(f.amplitude, 6), round(f.phase, 6)
+    (1.0, 1.570796)
+    """
+    system = SDOF.from_wn_zeta(positive("wn", wn), nonnegative("zeta", zeta))
+    u0, v0 = finite_scalar("u0", u0), finite_scalar("v0", v0)
+    t = np.linspace(0.0, positive("periods", periods) * system.Tn, int(positive("n", n)))
+    r = free_response(system, t, u0=u0, v0=v0)
+    envelope = amplitude = phase = None
+    if system.zeta < 1.0:
+        amplitude, phase = amplitude_phase(u0, v0, system.wn, system.zeta)
+        envelope = amplitude * np.exp(-system.zeta * system.wn * t)
+    return FreeFrame(system, t, r.u, envelope, system.poles, amplitude, phase)
+
+
+def free_explorer_summary(frame: FreeFrame) -> str:
+    """The numbers printed under the explorer, with units.
+
+    Parameters
+    ----------
+    frame : FreeFrame
+        A frame from :func:`free_explorer_frame`.
+
+    Returns
+    -------
+    str
+        One line: regime, ωd and Td (or the roots), C and φ.
+
+    Examples
+    --------
+    >>> from sdofkit.widgets import free_explorer_frame, free_explorer_summary
+    >>> print(free_explorer_summary(free_explorer_frame(2.0, 0.0, 0.0, 2.0)))
+    undamped · ωd = 2.000 rad/s · Td = 3.142 s · C = 1 m · φ = 1.571 rad (90.0°)
+    """
+    s = frame.system
+    parts = [s.regime]
+    if frame.amplitude is not None:
+        parts += [f"ωd = {s.wd:.3f} rad/s", f"Td = {s.Td:.3f} s", f"C = {frame.amplitude:.3g} m"]
+        parts.append(f"φ = {frame.phase:.3f} rad ({math.degrees(frame.phase):.1f}°)")
+    else:
+        roots = ", ".join(f"{p.real:.3f}" for p in frame.poles)
+        parts.append(f"real roots s = {roots} rad/s")
+    return " · ".join(parts)
+
+
+class _FreeView:
+    """The explorer's figure, built once; ``draw`` updates its artists in place."""
+
+    def __init__(self, u_max: float) -> None:
+        import matplotlib.pyplot as plt
+
+        self.fig: Figure
+        self.fig, (self.ax_u, self.ax_s) = plt.subplots(
+            1, 2, figsize=(9.0, 3.4), width_ratios=[2.2, 1.0], layout="constrained"
+        )
+        plt.close(self.fig)  # shown explicitly by the explorer, not at the end of the cell
+        (self.line,) = self.ax_u.plot([], [], lw=1.6, label="u(t)")
+        (self.env_hi,) = self.ax_u.plot([], [], "--", color="0.5", lw=0.9, label="±C·e^(−ζωn t)")
+        (self.env_lo,) = self.ax_u.plot([], [], "--", color="0.5", lw=0.9)
+        self.ax_u.axhline(0.0, color="0.7", lw=0.6)
+        self.ax_u.set_xlabel("time, t [s]")
+        self.ax_u.set_ylabel("displacement, u [m]")
+        self.ax_u.set_ylim(-1.1 * u_max, 1.1 * u_max)
+        self.ax_u.legend(loc="upper right", fontsize=8)
+        self.locus = self.ax_s.plot([], [], color="0.8", lw=1.0)[0]
+        self.dots = self.ax_s.scatter([0, 0], [0, 0], color="C3", zorder=3)
+        self.ax_s.axhline(0.0, color="0.7", lw=0.6)
+        self.ax_s.axvline(0.0, color="0.7", lw=0.6)
+        self.ax_s.set_xlabel("Re(s) [rad/s]")
+        self.ax_s.set_ylabel("Im(s) [rad/s]")
+        self.ax_s.set_title("roots, ζ from 0 to 2", fontsize=9)
+
+    def draw(self, frame: FreeFrame) -> None:
+        wn = frame.system.wn
+        self.line.set_data(frame.t, frame.u)
+        env = frame.envelope if frame.envelope is not None else np.full_like(frame.t, np.nan)
+        self.env_hi.set_data(frame.t, env)
+        self.env_lo.set_data(frame.t, -env)
+        self.ax_u.set_xlim(0.0, frame.t[-1])
+        self.ax_u.set_title(f"ζ = {frame.system.zeta:.3g} ({frame.system.regime})", fontsize=10)
+        locus = np.concatenate([SDOF.from_wn_zeta(wn, z).poles for z in _LOCUS_ZETAS[::8]])
+        order = np.argsort(locus.imag + 1e-9 * locus.real)
+        self.locus.set_data(locus.real[order], locus.imag[order])
+        self.dots.set_offsets(np.column_stack([frame.poles.real, frame.poles.imag]))
+        self.ax_s.set_xlim(-4.0 * wn, 0.5 * wn)
+        self.ax_s.set_ylim(-1.3 * wn, 1.3 * wn)
+
+
+def free_vibration_explorer(
+    wn: float = 2 * math.pi,
+    zeta: float = 0.05,
+    u0: float = 0.01,
+    v0: float = 0.0,
+    static: bool | None = None,
+) -> Any:
+    """Explore free vibration: sliders for ωn, ζ, u0 and v0 redraw u(t) and the poles.
+
+    Parameters
+    ----------
+    wn : float, optional
+        Initial natural circular frequency, ωn [rad/s]. Default 2π (fn = 1 Hz).
+    zeta : float, optional
+        Initial damping ratio, ζ [-]. Default 0.05.
+    u0 : float, optional
+        Initial displacement, u0 [m]. Default 0.01.
+    v0 : float, optional
+        Initial velocity, v0 [m/s]. Default 0.
+    static : bool or None, optional
+        ``True`` returns the stand-in for the static book (frames over ζ from 0 to 2 at the
+        given ωn, u0, v0); ``None`` reads ``SDOFKIT_STATIC``. Default None.
+
+    Returns
+    -------
+    ipywidgets.VBox or IPython.display.HTML
+        The live explorer, or its stand-in.
+    """
+    u_max = max(math.hypot(u0, v0 / wn), 1e-12)
+    view = _FreeView(u_max)
+    if is_static(static):
+        return standin_animation(
+            view.fig, lambda z: view.draw(free_explorer_frame(wn, z, u0, v0)), _STANDIN_ZETAS
+        )
+    return _live(view, wn, zeta, u0, v0, u_max)
+
+
+def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: float) -> Any:
+    import ipywidgets as w
+    from IPython.display import display
+
+    style = {"description_width": "initial"}
+    sliders = {
+        "wn": w.FloatSlider(wn, min=0.5, max=6 * math.pi, step=0.1, description="ωn [rad/s]"),
+        "zeta": w.FloatSlider(zeta, min=0.0, max=2.0, step=0.01, description="ζ [-]"),
+        "u0": w.FloatSlider(u0, min=-u_max, max=u_max, step=u_max / 50, description="u0 [m]"),
+        "v0": w.FloatSlider(
+            v0, min=-u_max * 6 * math.pi, max=u_max * 6 * math.pi, step=u_max / 10,
+            description="v0 [m/s]", readout_format=".3f",
+        ),
+    }
+    for s in sliders.values():
+        s.style = style
+        s.continuous_update = True
+    out = w.Output()
+    summary = w.HTML()
+
+    def update(_change: object = None) -> None:
+        frame = free_explorer_frame(**{k: s.value for k, s in sliders.items()})
+        view.draw(frame)
+        summary.value = f"<code>{free_explorer_summary(frame)}</code>"
+        with out:
+            out.clear_output(wait=True)
+            display(view.fig)
+
+    for s in sliders.values():
+        s.observe(update, names="value")
+    update()
+    box = w.VBox([w.HBox(list(sliders.values())[:2]), w.HBox(list(sliders.values())[2:]),
+                  out, summary])
+    box.sliders = sliders  # for tests and curious students: the sliders by name
+    box.view = view
+    return box

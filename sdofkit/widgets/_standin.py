@@ -1,0 +1,76 @@
+"""What a live explorer becomes in the static book: precomputed frames with a scrubber.
+
+A slider embedded in a static page moves but recomputes nothing, which misleads a reader.
+Instead, when ``static`` is requested (or the environment variable ``SDOFKIT_STATIC`` is
+set, as the book's ``conf.py`` does before it executes the notebooks), an explorer returns
+an HTML animation whose frames were computed over a range of one parameter; its JavaScript
+player works with no kernel and no network.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from IPython.display import HTML
+    from matplotlib.figure import Figure
+
+__all__ = ["STATIC_ENV", "is_static", "standin_animation"]
+
+#: Set this environment variable to any value but "", "0" or "false" to get stand-ins.
+STATIC_ENV = "SDOFKIT_STATIC"
+
+
+def is_static(static: bool | None = None) -> bool:
+    """Whether an explorer should return its static stand-in.
+
+    Parameters
+    ----------
+    static : bool or None, optional
+        ``True`` or ``False`` decides; ``None`` (the default) reads ``SDOFKIT_STATIC``.
+
+    Returns
+    -------
+    bool
+        ``True`` for the stand-in, ``False`` for the live widget.
+
+    Examples
+    --------
+    >>> from sdofkit.widgets import is_static
+    >>> is_static(True), is_static(False)
+    (True, False)
+    """
+    if static is not None:
+        return bool(static)
+    return os.environ.get(STATIC_ENV, "").strip().lower() not in ("", "0", "false", "no")
+
+
+def standin_animation(
+    fig: Figure, draw: Callable[[float], None], values: Sequence[float], fps: float = 4.0
+) -> HTML:
+    """Render ``draw(value)`` for each value into an HTML animation with a scrubber.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure that ``draw`` updates in place.
+    draw : callable
+        ``draw(value)`` redraws the figure for one parameter value.
+    values : sequence of float
+        The parameter values, one frame each.
+    fps : float, optional
+        Frames per second when played. Default 4.
+
+    Returns
+    -------
+    IPython.display.HTML
+        Self-contained HTML (frames embedded as PNG): it needs no kernel and no network.
+    """
+    from IPython.display import HTML
+    from matplotlib.animation import FuncAnimation
+
+    values = list(values)
+    anim = FuncAnimation(fig, lambda i: draw(values[i]), frames=len(values), blit=False)
+    return HTML(anim.to_jshtml(fps=fps, default_mode="once"))
