@@ -62,7 +62,13 @@ $(NPM_STAMP): book/package.json book/package-lock.json
 VENDOR_STAMP := book/_vendor/.copied
 $(VENDOR_STAMP): $(NPM_STAMP)
 	rm -rf book/_vendor && mkdir -p book/_vendor/mathjax
-	cp -r book/node_modules/mathjax/es5/. book/_vendor/mathjax/
+	# MathJax: the TeX-to-HTML component, its fonts and the TeX extensions it loads on demand.
+	cp book/node_modules/mathjax/es5/tex-chtml.js book/_vendor/mathjax/
+	mkdir -p book/_vendor/mathjax/output/chtml/fonts book/_vendor/mathjax/input/tex
+	cp -r book/node_modules/mathjax/es5/output/chtml/fonts/woff-v2 book/_vendor/mathjax/output/chtml/fonts/
+	cp -r book/node_modules/mathjax/es5/input/tex/extensions book/_vendor/mathjax/input/tex/
+	cp -r book/node_modules/mathjax/es5/ui book/_vendor/mathjax/
+	cp book/node_modules/mathjax/LICENSE book/_vendor/mathjax/LICENSE
 	cp book/node_modules/requirejs/require.js book/_vendor/require.js
 	cp book/node_modules/@jupyter-widgets/html-manager/dist/embed-amd.js book/_vendor/embed-amd.js
 	@touch $(VENDOR_STAMP)

@@ -17,6 +17,7 @@ Names follow the lecture's symbols (``wn`` for ωn in rad/s, ``fn`` in Hz, ``zet
 conditions, options. Bad input raises ``ValueError`` naming the argument.
 """
 
+from . import plotting, widgets
 from .free import amplitude_phase, free_response, mechanical_energy
 from .results import Response
 from .system import SDOF
@@ -29,5 +30,7 @@ __all__ = [
     "amplitude_phase",
     "free_response",
     "mechanical_energy",
+    "plotting",
+    "widgets",
 ]
 # Each later chapter's module adds its public names below, in a block of its own.

@@ -142,7 +142,7 @@ class _FreeView:
         self.ax_u.set_ylabel("displacement, u [m]")
         self.ax_u.set_ylim(-1.1 * u_max, 1.1 * u_max)
         self.ax_u.legend(loc="upper right", fontsize=8)
-        self.locus = self.ax_s.plot([], [], color="0.8", lw=1.0)[0]
+        self.locus = [self.ax_s.plot([], [], color="0.8", lw=1.0)[0] for _ in range(2)]
         self.dots = self.ax_s.scatter([0, 0], [0, 0], color="C3", zorder=3)
         self.ax_s.axhline(0.0, color="0.7", lw=0.6)
         self.ax_s.axvline(0.0, color="0.7", lw=0.6)
@@ -158,9 +158,10 @@ class _FreeView:
         self.env_lo.set_data(frame.t, -env)
         self.ax_u.set_xlim(0.0, frame.t[-1])
         self.ax_u.set_title(f"ζ = {frame.system.zeta:.3g} ({frame.system.regime})", fontsize=10)
-        locus = np.concatenate([SDOF.from_wn_zeta(wn, z).poles for z in _LOCUS_ZETAS[::8]])
-        order = np.argsort(locus.imag + 1e-9 * locus.real)
-        self.locus.set_data(locus.real[order], locus.imag[order])
+        # Each root traced separately as ζ goes from 0 to 2 (one branch per line).
+        locus = np.array([SDOF.from_wn_zeta(wn, z).poles for z in _LOCUS_ZETAS])
+        for line, branch in zip(self.locus, locus.T, strict=True):
+            line.set_data(branch.real, branch.imag)
         self.dots.set_offsets(np.column_stack([frame.poles.real, frame.poles.imag]))
         self.ax_s.set_xlim(-4.0 * wn, 0.5 * wn)
         self.ax_s.set_ylim(-1.3 * wn, 1.3 * wn)
@@ -209,11 +210,13 @@ def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: 
 
     style = {"description_width": "initial"}
     sliders = {
-        "wn": w.FloatSlider(wn, min=0.5, max=6 * math.pi, step=0.1, description="ωn [rad/s]"),
+        "wn": w.FloatSlider(
+            wn, min=wn / 4, max=3 * wn, step=wn / 40, description="ωn [rad/s]", readout_format=".2f"
+        ),
         "zeta": w.FloatSlider(zeta, min=0.0, max=2.0, step=0.01, description="ζ [-]"),
         "u0": w.FloatSlider(u0, min=-u_max, max=u_max, step=u_max / 50, description="u0 [m]"),
         "v0": w.FloatSlider(
-            v0, min=-u_max * 6 * math.pi, max=u_max * 6 * math.pi, step=u_max / 10,
+            v0, min=-u_max * 3 * wn, max=u_max * 3 * wn, step=u_max * wn / 20,
             description="v0 [m/s]", readout_format=".3f",
         ),
     }

@@ -1,0 +1,71 @@
+"""Sphinx configuration of the course's static book (instructors: ``make book``).
+
+Sources are the lecture notebooks in ``../notebooks``; they are executed at every build
+(a failing cell fails the build) with ``SDOFKIT_STATIC=1``, so that each live explorer
+renders its kernel-free stand-in. MathJax and the widget manager are served from
+``_vendor`` (copied from the npm registry by ``make book-assets``), never from a CDN.
+Set ``SDOFKIT_BOOK_ONLY=04_free_vibration`` to build the home page and one chapter.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+NOTEBOOKS = HERE.parent / "notebooks"
+
+# Explorers return their static stand-ins; the executing kernels inherit this.
+os.environ["SDOFKIT_STATIC"] = "1"
+os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+
+project = "Dynamics of structures: the single-degree-of-freedom system"
+author = "The sdofkit course authors"
+copyright = "2026, the sdofkit course authors (text CC BY 4.0, code MIT)"  # noqa: A001
+
+extensions = ["myst_nb", "sphinx_design", "sphinx_external_toc"]
+external_toc_path = str(HERE / "_toc.yml")
+external_toc_exclude_missing = False
+
+root_doc = "index"
+exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute"]
+only = os.environ.get("SDOFKIT_BOOK_ONLY", "").strip()
+if only:
+    exclude_patterns += [
+        p.name for p in NOTEBOOKS.glob("[0-9]*.ipynb") if p.stem != only
+    ]
+    # The home page links to every chapter; those left out are expected to be missing.
+    suppress_warnings = ["myst.xref_missing"]
+
+# Notebooks: execute every one at build time; any error fails the build.
+nb_execution_mode = "force"
+nb_execution_raise_on_error = True
+nb_execution_show_tb = True
+nb_execution_timeout = 600
+nb_merge_streams = True
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist", "html_image"]
+myst_heading_anchors = 3
+
+# Everything a page loads comes from the book itself.
+vendor = HERE / "_vendor"
+if not (vendor / "mathjax" / "tex-chtml.js").exists():
+    raise RuntimeError(
+        "book/_vendor is missing: run `make book-assets` (it copies MathJax and the widget "
+        "manager from the npm registry) before sphinx-build"
+    )
+html_static_path = ["_static", "_vendor"]
+mathjax_path = "mathjax/tex-chtml.js"
+nb_ipywidgets_js = {"require.js": {}, "embed-amd.js": {}}
+
+html_theme = "sphinx_book_theme"
+html_title = "Dynamics of structures (SDOF)"
+html_theme_options = {
+    "show_toc_level": 2,
+    "use_download_button": True,
+    "show_navbar_depth": 1,
+    "home_page_in_toc": True,
+}
+html_last_updated_fmt = None
+html_show_sourcelink = False
+numfig = True
+
