@@ -31,7 +31,9 @@ def _show(value: object) -> str:
 
 def finite_scalar(name: str, value: object) -> float:
     """Return ``value`` as a finite float, or raise ``ValueError`` naming ``name``."""
-    if isinstance(value, bool) or not isinstance(value, Real | np.number):
+    if isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be a real number, got {_show(value)}")
+    if not isinstance(value, Real | np.number):
         try:
             value = float(value)  # type: ignore[arg-type]
         except (TypeError, ValueError):

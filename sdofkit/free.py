@@ -133,7 +133,7 @@ def free_response(system: SDOF, t: object, u0: float = 0.0, v0: float = 0.0) -> 
     >>> s = SDOF.from_wn_zeta(2 * np.pi, 0.0)
     >>> r = free_response(s, [0.0, 0.25, 1.0], u0=0.01)
     >>> np.round(r.u, 12)
-    array([ 0.01,  0.  ,  0.01])
+    array([0.01, 0.  , 0.01])
     """
     system = _check_system(system)
     t = as_time_array("t", t)

@@ -10,6 +10,7 @@ player works with no kernel and no network.
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
@@ -18,6 +19,8 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 __all__ = ["STATIC_ENV", "is_static", "standin_animation"]
+
+_CDN_LINK = re.compile(r"<link[^>]+href=[\"']https?://[^>]*>\s*", re.IGNORECASE)
 
 #: Set this environment variable to any value but "", "0" or "false" to get stand-ins.
 STATIC_ENV = "SDOFKIT_STATIC"
@@ -48,7 +51,11 @@ def is_static(static: bool | None = None) -> bool:
 
 
 def standin_animation(
-    fig: Figure, draw: Callable[[float], None], values: Sequence[float], fps: float = 4.0
+    fig: Figure,
+    draw: Callable[[float], None],
+    values: Sequence[float],
+    fps: float = 4.0,
+    dpi: float = 80.0,
 ) -> HTML:
     """Render ``draw(value)`` for each value into an HTML animation with a scrubber.
 
@@ -62,15 +69,24 @@ def standin_animation(
         The parameter values, one frame each.
     fps : float, optional
         Frames per second when played. Default 4.
+    dpi : float, optional
+        Resolution of the embedded frames [dots per inch]. Default 80 (a few tens of kB
+        per frame).
 
     Returns
     -------
     IPython.display.HTML
         Self-contained HTML (frames embedded as PNG): it needs no kernel and no network.
     """
+    import matplotlib
     from IPython.display import HTML
     from matplotlib.animation import FuncAnimation
 
     values = list(values)
     anim = FuncAnimation(fig, lambda i: draw(values[i]), frames=len(values), blit=False)
-    return HTML(anim.to_jshtml(fps=fps, default_mode="once"))
+    with matplotlib.rc_context({"savefig.dpi": dpi}):  # local to this call
+        html = anim.to_jshtml(fps=fps, default_mode="once")
+    # matplotlib's player links a Font Awesome stylesheet from a CDN, although its buttons
+    # are drawn with inline SVG; drop the link so that the page asks nothing of the network.
+    html = _CDN_LINK.sub("", html)
+    return HTML(html)
