@@ -1,0 +1,129 @@
+"""Tests of sdofkit.system.SDOF: derived quantities against their definitions."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from sdofkit import SDOF
+
+positive = st.floats(1e-3, 1e6)
+zetas = st.floats(0.0, 10.0)
+
+
+class TestConstruction:
+    def test_fields_are_floats(self):
+        s = SDOF(2, 8, 1)
+        assert (s.m, s.k, s.c) == (2.0, 8.0, 1.0)
+        assert all(type(x) is float for x in (s.m, s.k, s.c))
+
+    def test_frozen(self):
+        s = SDOF(1.0, 1.0)
+        with pytest.raises(AttributeError):
+            s.m = 2.0  # type: ignore[misc]
+
+    @pytest.mark.parametrize(
+        ("kwargs", "match"),
+        [
+            ({"m": 0.0, "k": 1.0}, "m must be > 0"),
+            ({"m": -1.0, "k": 1.0}, "m must be > 0, got -1.0"),
+            ({"m": 1.0, "k": 0.0}, "k must be > 0"),
+            ({"m": 1.0, "k": -5.0}, "k must be > 0"),
+            ({"m": 1.0, "k": 1.0, "c": -0.1}, "c must be >= 0"),
+            ({"m": float("nan"), "k": 1.0}, "m must be finite"),
+            ({"m": 1.0, "k": float("inf")}, "k must be finite"),
+            ({"m": 1.0, "k": 1.0, "c": float("nan")}, "c must be finite"),
+            ({"m": "heavy", "k": 1.0}, "m must be a real number"),
+            ({"m": True, "k": 1.0}, "m must be a real number"),
+        ],
+    )
+    def test_bad_input(self, kwargs, match):
+        with pytest.raises(ValueError, match=match):
+            SDOF(**kwargs)
+
+
+class TestFromWnZeta:
+    @given(wn=positive, zeta=zetas, m=positive)
+    def test_round_trip(self, wn, zeta, m):
+        s = SDOF.from_wn_zeta(wn, zeta, m=m)
+        assert math.isclose(s.wn, wn, rel_tol=1e-12)
+        assert math.isclose(s.zeta, zeta, rel_tol=1e-12, abs_tol=1e-300)
+        assert math.isclose(s.m, m, rel_tol=0)
+
+    def test_from_fn(self):
+        s = SDOF.from_fn_zeta(3.0, 0.1, m=2.0)
+        assert math.isclose(s.wn, 6 * math.pi, rel_tol=1e-14)
+        assert math.isclose(s.fn, 3.0, rel_tol=1e-14)
+
+    @pytest.mark.parametrize(
+        ("args", "match"),
+        [((0.0, 0.1), "wn must be > 0"), ((1.0, -0.01), "zeta must be >= 0"),
+         ((1.0, float("nan")), "zeta must be finite"), ((1.0, 0.1, -2.0), "m must be > 0")],
+    )
+    def test_bad_input(self, args, match):
+        with pytest.raises(ValueError, match=match):
+            SDOF.from_wn_zeta(*args)
+
+    def test_bad_fn(self):
+        with pytest.raises(ValueError, match="fn must be > 0"):
+            SDOF.from_fn_zeta(-1.0, 0.0)
+
+
+class TestDerivedQuantities:
+    def test_textbook_values(self):
+        # m = 4 kg, k = 100 N/m, c = 4 N·s/m: ωn = 5 rad/s, c_cr = 40, ζ = 0.1.
+        s = SDOF(4.0, 100.0, 4.0)
+        assert s.wn == pytest.approx(5.0, rel=1e-15)
+        assert s.fn == pytest.approx(5.0 / (2 * math.pi), rel=1e-15)
+        assert s.Tn == pytest.approx(2 * math.pi / 5.0, rel=1e-15)
+        assert s.c_cr == pytest.approx(40.0, rel=1e-15)
+        assert s.zeta == pytest.approx(0.1, rel=1e-15)
+        assert s.wd == pytest.approx(5.0 * math.sqrt(0.99), rel=1e-15)
+        assert s.Td == pytest.approx(2 * math.pi / (5.0 * math.sqrt(0.99)), rel=1e-15)
+
+    @given(m=positive, k=positive)
+    def test_c_cr_two_forms(self, m, k):
+        s = SDOF(m, k)
+        assert math.isclose(s.c_cr, 2 * s.m * s.wn, rel_tol=1e-12)
+
+    def test_wd_near_one_keeps_digits(self):
+        # 1 − ζ² for ζ = 1 − 1e-10 is 2e-10 − 1e-20: the product form keeps every digit.
+        s = SDOF.from_wn_zeta(1.0, 1.0 - 1e-10)
+        assert s.wd == pytest.approx(math.sqrt(2e-10 - 1e-20), rel=1e-6)
+
+    @pytest.mark.parametrize("zeta", [1.0, 1.5])
+    def test_wd_undefined_when_not_oscillating(self, zeta):
+        s = SDOF.from_wn_zeta(3.0, zeta)
+        with pytest.raises(ValueError, match="wd is defined only for zeta < 1"):
+            _ = s.wd
+
+    @pytest.mark.parametrize(
+        ("zeta", "regime"),
+        [(0.0, "undamped"), (0.05, "underdamped"), (1 - 1e-9, "underdamped"),
+         (1.0, "critically damped"), (1 + 1e-9, "overdamped"), (3.0, "overdamped")],
+    )
+    def test_regime(self, zeta, regime):
+        assert SDOF.from_wn_zeta(7.3, zeta, m=2.1).regime == regime
+
+
+class TestPoles:
+    @given(wn=st.floats(1e-2, 1e3), zeta=st.floats(0.0, 1e3))
+    def test_roots_of_characteristic_polynomial(self, wn, zeta):
+        s = SDOF.from_wn_zeta(wn, zeta)
+        p = s.poles
+        # Vieta: s1 + s2 = −c/m, s1·s2 = k/m (relative to the size of the coefficients).
+        assert abs(p.sum() + s.c / s.m) <= 1e-9 * (s.c / s.m + wn)
+        assert abs(p.prod() - s.k / s.m) <= 1e-9 * s.k / s.m
+
+    def test_large_zeta_small_root_accurate(self):
+        # s_slow = −ωn/(ζ + √(ζ²−1)) ≈ −ωn/(2ζ): naive −ζωn + ωn√(ζ²−1) loses every digit.
+        s = SDOF.from_wn_zeta(1.0, 1e8)
+        slow = s.poles.real.max()
+        assert slow == pytest.approx(-1.0 / (1e8 + math.sqrt(1e16 - 1)), rel=1e-12)
+
+    def test_compare_numpy_roots(self):
+        s = SDOF(3.0, 75.0, 9.0)
+        expected = np.sort_complex(np.roots([s.m, s.c, s.k]))
+        np.testing.assert_allclose(np.sort_complex(s.poles), expected, rtol=1e-12)

@@ -1,0 +1,74 @@
+"""Tests of the free-vibration explorer: its pure frame function, and the live widget."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sdofkit import SDOF, free_response
+from sdofkit.widgets import (
+    free_explorer_frame,
+    free_explorer_summary,
+    free_vibration_explorer,
+    is_static,
+)
+
+
+class TestFrame:
+    def test_response_matches_free_response(self):
+        f = free_explorer_frame(wn=3.0, zeta=0.1, u0=0.02, v0=-0.1)
+        s = SDOF.from_wn_zeta(3.0, 0.1)
+        np.testing.assert_allclose(f.u, free_response(s, f.t, 0.02, -0.1).u, rtol=1e-14)
+        assert f.t[-1] == pytest.approx(6 * s.Tn)
+
+    def test_envelope_bounds_the_response(self):
+        f = free_explorer_frame(wn=10.0, zeta=0.05, u0=0.01, v0=0.3)
+        assert np.all(np.abs(f.u) <= f.envelope * (1 + 1e-12))
+        # ... and touches it (the envelope is the amplitude of the damped cosine).
+        assert np.max(np.abs(f.u) / f.envelope) > 0.999
+
+    def test_no_envelope_without_oscillation(self):
+        f = free_explorer_frame(wn=10.0, zeta=1.5, u0=0.01, v0=0.0)
+        assert f.envelope is None and f.amplitude is None
+        assert np.all(f.poles.imag == 0)
+
+    def test_summary_has_units(self):
+        text = free_explorer_summary(free_explorer_frame(2 * math.pi, 0.05, 0.01, 0.0))
+        assert "underdamped" in text and "rad/s" in text and " s " in text and " m " in text
+        text = free_explorer_summary(free_explorer_frame(2 * math.pi, 2.0, 0.01, 0.0))
+        assert "real roots" in text and "rad/s" in text
+
+    @pytest.mark.parametrize(
+        ("kwargs", "match"),
+        [({"wn": -1.0}, "wn must be > 0"), ({"zeta": -0.1}, "zeta must be >= 0"),
+         ({"u0": float("nan")}, "u0 must be finite")],
+    )
+    def test_bad_input(self, kwargs, match):
+        args = {"wn": 1.0, "zeta": 0.1, "u0": 0.0, "v0": 0.0} | kwargs
+        with pytest.raises(ValueError, match=match):
+            free_explorer_frame(**args)
+
+
+class TestExplorer:
+    def test_slider_redraws_the_line(self):
+        box = free_vibration_explorer(static=False)
+        line = box.view.line
+        before = line.get_ydata().copy()
+        box.sliders["zeta"].value = 0.5
+        after = line.get_ydata()
+        assert not np.allclose(before, after)
+        expected = free_explorer_frame(2 * math.pi, 0.5, 0.01, 0.0).u
+        np.testing.assert_allclose(after, expected)
+
+    def test_static_standin_is_self_contained_html(self):
+        html = free_vibration_explorer(static=True).data
+        assert "<img" in html and "data:image/png;base64" in html
+        assert "http://" not in html and "https://" not in html
+
+    def test_static_switch_reads_the_environment(self, monkeypatch):
+        monkeypatch.setenv("SDOFKIT_STATIC", "1")
+        assert is_static(None)
+        monkeypatch.setenv("SDOFKIT_STATIC", "0")
+        assert not is_static(None)
+        monkeypatch.delenv("SDOFKIT_STATIC")
+        assert not is_static(None)
