@@ -77,6 +77,18 @@ def standin_animation(
     -------
     IPython.display.HTML
         Self-contained HTML (frames embedded as PNG): it needs no kernel and no network.
+
+    Examples
+    --------
+    Two frames of a line that tilts:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from sdofkit.widgets import standin_animation
+    >>> fig, ax = plt.subplots()
+    >>> (line,) = ax.plot([0, 1], [0, 0])
+    >>> html = standin_animation(fig, lambda y: line.set_ydata([0, y]), [0.0, 1.0])
+    >>> html.data.count("data:image/png;base64"), "https://" in html.data
+    (2, False)
     """
     import matplotlib
     from IPython.display import HTML
