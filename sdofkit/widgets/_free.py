@@ -214,10 +214,13 @@ def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: 
             wn, min=wn / 4, max=3 * wn, step=wn / 40, description="ωn [rad/s]", readout_format=".2f"
         ),
         "zeta": w.FloatSlider(zeta, min=0.0, max=2.0, step=0.01, description="ζ [-]"),
-        "u0": w.FloatSlider(u0, min=-u_max, max=u_max, step=u_max / 50, description="u0 [m]"),
+        "u0": w.FloatSlider(
+            u0, min=-2 * u_max, max=2 * u_max, step=u_max / 50, description="u0 [m]",
+            readout_format=".4f",
+        ),
         "v0": w.FloatSlider(
             v0, min=-u_max * 3 * wn, max=u_max * 3 * wn, step=u_max * wn / 20,
-            description="v0 [m/s]", readout_format=".3f",
+            description="v0 [m/s]", readout_format=".4f",
         ),
     }
     for s in sliders.values():

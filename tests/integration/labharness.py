@@ -1,0 +1,149 @@
+"""A JupyterLab server on 127.0.0.1 and the few page actions the browser tests need.
+
+Usage (see test_lab_browser.py)::
+
+    with jupyterlab(tmp_path) as lab:            # a copy of the notebooks in tmp_path
+        page = browser.new_page()
+        lab.open_notebook(page, "04_free_vibration.ipynb")
+        lab.run_all(page)
+        lab.set_slider(page, "ζ [-]", 0.5)      # type into the slider's readout
+        lab.drag_slider(page, "ζ [-]", 0.3)     # or drag its handle by a fraction
+        assert not lab.error_outputs(page)
+
+The server gets its own configuration, settings, workspace and runtime folders, so that
+nothing a person has set up changes what the test sees (and the tests change nothing of
+theirs); news and update checks are off, since this machine has no internet.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import secrets
+import shutil
+import subprocess
+import sys
+import time
+import urllib.request
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+from .conftest import free_port
+
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
+IDLE = ".jp-Notebook-ExecutionIndicator[data-status='idle']"
+
+
+def copy_notebooks(target: Path) -> Path:
+    """Copy the committed notebooks to ``target`` (autosave must not touch the originals)."""
+    target.mkdir(parents=True, exist_ok=True)
+    for nb in NOTEBOOKS.glob("*.ipynb"):
+        shutil.copy(nb, target / nb.name)
+    return target
+
+
+def _quiet_settings(settings: Path) -> None:
+    notes = settings / "@jupyterlab" / "apputils-extension"
+    notes.mkdir(parents=True, exist_ok=True)
+    (notes / "notification.jupyterlab-settings").write_text(
+        json.dumps({"fetchNews": "false", "checkForUpdates": False})
+    )
+
+
+@dataclass
+class Lab:
+    url: str
+    token: str
+    log: Path
+
+    def open_notebook(self, page, name: str, timeout: float = 60_000) -> None:
+        page.goto(f"{self.url}/lab/tree/{name}?token={self.token}")
+        page.wait_for_selector(".jp-Notebook", timeout=timeout)
+        page.wait_for_selector(IDLE, timeout=timeout)
+
+    def run_all(self, page, timeout: float = 180_000) -> None:
+        page.locator(".jp-Notebook").first.click()  # focus the notebook, not the file browser
+        page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+        page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+        page.wait_for_timeout(1000)
+        page.wait_for_selector(IDLE, timeout=timeout)
+        deadline = time.monotonic() + timeout / 1000
+        # Idle may flicker between cells: wait until no prompt shows [*] any more.
+        while page.locator(".jp-InputPrompt", has_text="[*]").count() and time.monotonic() < deadline:
+            page.wait_for_timeout(500)
+        page.wait_for_selector(IDLE, timeout=timeout)
+
+    def slider(self, page, description: str):
+        box = page.locator(".widget-slider", has=page.locator(".widget-label", has_text=description))
+        return box.first
+
+    def set_slider(self, page, description: str, value: float) -> None:
+        readout = self.slider(page, description).locator(".widget-readout")
+        readout.click()
+        page.keyboard.press("Control+A")
+        page.keyboard.type(f"{value}")
+        page.keyboard.press("Enter")
+        page.wait_for_timeout(200)
+        page.wait_for_selector(IDLE, timeout=30_000)
+
+    def drag_slider(self, page, description: str, fraction: float) -> None:
+        track = self.slider(page, description).locator(".noUi-target")
+        handle = self.slider(page, description).locator(".noUi-handle")
+        track.scroll_into_view_if_needed()
+        t, h = track.bounding_box(), handle.bounding_box()
+        x0, y0 = h["x"] + h["width"] / 2, h["y"] + h["height"] / 2
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        page.mouse.move(x0 + fraction * t["width"], y0, steps=8)
+        page.mouse.up()
+        page.wait_for_timeout(300)
+        page.wait_for_selector(IDLE, timeout=30_000)
+
+    def error_outputs(self, page) -> list[str]:
+        """Texts of the error and stderr outputs shown in the notebook."""
+        sel = ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
+        return page.locator(sel).all_inner_texts()
+
+
+@contextlib.contextmanager
+def jupyterlab(root_dir: Path, start_timeout: float = 60.0) -> Iterator[Lab]:
+    """Start JupyterLab serving ``root_dir`` on a free loopback port; stop it afterwards."""
+    root_dir = Path(root_dir)
+    state = root_dir / ".lab-state"
+    for sub in ("config", "runtime", "settings", "workspaces"):
+        (state / sub).mkdir(parents=True, exist_ok=True)
+    _quiet_settings(state / "settings")
+    port, token = free_port(), secrets.token_hex(16)
+    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(state / "config"),
+               JUPYTER_RUNTIME_DIR=str(state / "runtime"), JUPYTER_PLATFORM_DIRS="1")
+    for name in ("MPLBACKEND", "SDOFKIT_STATIC"):  # the kernel must behave as a student's
+        env.pop(name, None)
+    log = state / "server.log"
+    cmd = [
+        sys.executable, "-m", "jupyterlab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
+        f"--IdentityProvider.token={token}", "--ServerApp.allow_root=True",
+        f"--ServerApp.root_dir={root_dir}", f"--LabApp.user_settings_dir={state / 'settings'}",
+        f"--LabApp.workspaces_dir={state / 'workspaces'}", "--LabApp.news_url=",
+    ]
+    with open(log, "w") as out:
+        proc = subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.monotonic() + start_timeout
+        while True:
+            try:
+                with urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=2):
+                    break
+            except OSError:
+                if proc.poll() is not None or time.monotonic() > deadline:
+                    raise RuntimeError(f"JupyterLab did not start:\n{log.read_text()}") from None
+                time.sleep(0.3)
+        yield Lab(url, token, log)
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
