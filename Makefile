@@ -46,8 +46,11 @@ lint: env
 unit: env
 	$(PYTEST) tests --ignore=tests/integration --doctest-modules sdofkit
 
+# Notebooks: re-run each and compare its stored text outputs (nbval), then check that
+# every figure it shows has labelled axes with units.
 nbval: env
 	$(PYTEST) --nbval notebooks --nbval-sanitize-with tests/nbval_sanitize.cfg
+	$(PYTEST) tests/integration/test_notebook_figures.py
 
 execute: env
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter nbconvert --to notebook --execute --inplace \
