@@ -15,6 +15,9 @@ NPM_STAMP := book/node_modules/.sdofkit-installed
 BOOK_OUT  := book/_build/html
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--ServerApp.allow_root=True,)
 PYTEST    := $(PY) -m pytest -p no:cacheprovider
+# Some machines' pip configuration names local package folders that do not exist; pip
+# warns about each for every package. Those lines only are dropped from the output.
+PIP_NOISE := ^WARNING: Location 'file:
 
 .PHONY: help env lab test lint unit nbval book book-one book-assets book-test browser bench execute clean
 
@@ -28,8 +31,8 @@ help:
 # The environment is rebuilt only when pyproject.toml changes.
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[lab,test,book]"
+	$(PY) -m pip install --quiet --upgrade pip 2>&1 | { grep -v "$(PIP_NOISE)" || true; }
+	$(PY) -m pip install --quiet -e ".[lab,test,book]" 2>&1 | { grep -v "$(PIP_NOISE)" || true; }
 	@touch $(STAMP)
 
 env: $(STAMP)
@@ -37,8 +40,17 @@ env: $(STAMP)
 lab: env
 	$(BIN)/jupyter lab $(ROOT_FLAG) notebooks/index.ipynb
 
-test: env lint unit nbval book book-test browser
-	@echo "make test: every suite passed"
+# Every part runs even when an earlier one fails; each reports its wall time, and the
+# target fails at the end if any part did.
+TEST_PARTS := lint unit nbval book book-test browser
+test: env
+	@failed=""; for part in $(TEST_PARTS); do \
+	  start=$$(date +%s); \
+	  if $(MAKE) --no-print-directory $$part; then status=passed; else status=FAILED; failed="$$failed $$part"; fi; \
+	  echo "== make $$part: $$status in $$(( $$(date +%s) - start )) s"; \
+	done; \
+	if [ -n "$$failed" ]; then echo "make test: failed:$$failed"; exit 1; fi; \
+	echo "make test: every part passed"
 
 lint: env
 	$(BIN)/ruff check sdofkit tests benchmarks notebooks book/conf.py
