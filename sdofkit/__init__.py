@@ -34,3 +34,24 @@ __all__ = [
     "widgets",
 ]
 # Each later chapter's module adds its public names below, in a block of its own.
+
+# arbitrary loads, support motion and response spectra (issue 5): sdofkit.response,
+# .integrators, .spectrum, .records
+from . import integrators  # noqa: E402, RUF100
+from .records import ground_motion, load_el_centro, load_record  # noqa: E402, RUF100
+from .response import duhamel, ground_response, impulse_response, response, step_response  # noqa: E402, RUF100
+from .spectrum import ResponseSpectrum, response_spectrum  # noqa: E402, RUF100
+
+__all__ += [
+    "ResponseSpectrum",
+    "duhamel",
+    "ground_motion",
+    "ground_response",
+    "impulse_response",
+    "integrators",
+    "load_el_centro",
+    "load_record",
+    "response",
+    "response_spectrum",
+    "step_response",
+]

@@ -8,3 +8,8 @@ module; this package only gathers them.
 from ._time import LABELS, plot_poles, plot_response
 
 __all__ = ["LABELS", "plot_poles", "plot_response"]
+
+# response spectra and convergence plots (issue 5)
+from ._spectrum import SPECTRUM_LABELS, plot_convergence, plot_spectrum  # noqa: E402, RUF100
+
+__all__ += ["SPECTRUM_LABELS", "plot_convergence", "plot_spectrum"]
