@@ -211,7 +211,8 @@ def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: 
     style = {"description_width": "initial"}
     sliders = {
         "wn": w.FloatSlider(
-            wn, min=wn / 4, max=3 * wn, step=wn / 40, description="ωn [rad/s]", readout_format=".2f"
+            wn, min=wn / 4, max=3 * wn, step=wn / 40, description="ωn [rad/s]",
+            readout_format=".2f",
         ),
         "zeta": w.FloatSlider(zeta, min=0.0, max=2.0, step=0.01, description="ζ [-]"),
         "u0": w.FloatSlider(

@@ -71,13 +71,14 @@ class Lab:
         page.wait_for_selector(IDLE, timeout=timeout)
         deadline = time.monotonic() + timeout / 1000
         # Idle may flicker between cells: wait until no prompt shows [*] any more.
-        while page.locator(".jp-InputPrompt", has_text="[*]").count() and time.monotonic() < deadline:
+        busy = page.locator(".jp-InputPrompt", has_text="[*]")
+        while busy.count() and time.monotonic() < deadline:
             page.wait_for_timeout(500)
         page.wait_for_selector(IDLE, timeout=timeout)
 
     def slider(self, page, description: str):
-        box = page.locator(".widget-slider", has=page.locator(".widget-label", has_text=description))
-        return box.first
+        label = page.locator(".widget-label", has_text=description)
+        return page.locator(".widget-slider", has=label).first
 
     def set_slider(self, page, description: str, value: float) -> None:
         readout = self.slider(page, description).locator(".widget-readout")

@@ -30,7 +30,8 @@ class Fetches(HTMLParser):
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
-        if tag in ("script", "img", "iframe", "source", "audio", "video", "embed") and a.get("src"):
+        media = ("script", "img", "iframe", "source", "audio", "video", "embed")
+        if tag in media and a.get("src"):
             self.urls.append(a["src"])
         if tag == "link" and a.get("href"):
             rel = (a.get("rel") or "").lower()
@@ -91,5 +92,6 @@ def test_live_widgets_became_standins(book_dir, nb):
     assert "application/vnd.jupyter.widget-state+json" not in html
     assert "application/vnd.jupyter.widget-view+json" not in html
     cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
-    explorers = sum("_explorer(" in "".join(c["source"]) for c in cells if c["cell_type"] == "code")
-    assert html.count('class="animation"') >= explorers, f"{nb.stem}: an explorer lacks its stand-in"
+    code = ["".join(c["source"]) for c in cells if c["cell_type"] == "code"]
+    explorers = sum("_explorer(" in text for text in code)
+    assert html.count('class="animation"') >= explorers, f"{nb.stem}: an explorer has no stand-in"
