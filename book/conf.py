@@ -17,11 +17,11 @@ NOTEBOOKS = HERE.parent / "notebooks"
 
 # Explorers return their static stand-ins; the executing kernels inherit this.
 os.environ["SDOFKIT_STATIC"] = "1"
-os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"  # figures inline
 
 project = "Dynamics of structures: the single-degree-of-freedom system"
 author = "The sdofkit course authors"
-copyright = "2026, the sdofkit course authors (text CC BY 4.0, code MIT)"  # noqa: A001
+copyright = "2026, the sdofkit course authors (text CC BY 4.0, code MIT)"
 
 extensions = ["myst_nb", "sphinx_design", "sphinx_external_toc"]
 external_toc_path = str(HERE / "_toc.yml")
