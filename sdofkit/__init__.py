@@ -55,3 +55,8 @@ __all__ += [
     "response_spectrum",
     "step_response",
 ]
+
+# equations of motion, linearisation and stability (issue 3): sdofkit.eom
+from . import eom  # noqa: E402, RUF100
+
+__all__ += ["eom"]

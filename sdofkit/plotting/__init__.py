@@ -13,3 +13,8 @@ __all__ = ["LABELS", "plot_poles", "plot_response"]
 from ._spectrum import SPECTRUM_LABELS, plot_convergence, plot_spectrum  # noqa: E402, RUF100
 
 __all__ += ["SPECTRUM_LABELS", "plot_convergence", "plot_spectrum"]
+
+# phase portraits and characteristic roots (issue 3)
+from ._stability import plot_phase, plot_roots  # noqa: E402, RUF100
+
+__all__ += ["plot_phase", "plot_roots"]
