@@ -1,12 +1,12 @@
 """Settings for every pytest run: unit tests, doctests and notebooks alike."""
 
-import os
-
-os.environ.setdefault("MPLBACKEND", "Agg")
-
 import matplotlib
 import pytest
 from hypothesis import settings
+
+# Agg for this process only: an environment variable would also reach the kernels that
+# nbval and the browser tests start, and those must draw inline like a student's.
+matplotlib.use("Agg")
 
 # Property tests are derandomized: the same examples every run, on every machine.
 settings.register_profile("course", derandomize=True, deadline=None, max_examples=200)
