@@ -35,6 +35,20 @@ __all__ = [
 ]
 # Each later chapter's module adds its public names below, in a block of its own.
 
+# harmonic loading, measuring damping and loads (issue 4): sdofkit.harmonic, .damping, .loads
+from . import damping, loads
+from .harmonic import SteadyState, daf, harmonic_response, phase_angle, steady_state
+
+__all__ += [
+    "SteadyState",
+    "daf",
+    "damping",
+    "harmonic_response",
+    "loads",
+    "phase_angle",
+    "steady_state",
+]
+
 # arbitrary loads, support motion and response spectra (issue 5): sdofkit.response,
 # .integrators, .spectrum, .records
 from . import integrators  # noqa: E402, RUF100

@@ -14,6 +14,11 @@ from ._spectrum import SPECTRUM_LABELS, plot_convergence, plot_spectrum  # noqa:
 
 __all__ += ["SPECTRUM_LABELS", "plot_convergence", "plot_spectrum"]
 
+# DAF and phase-lag curves, half-power reading (issue 4)
+from ._frequency import FREQUENCY_LABELS, plot_daf, plot_half_power, plot_phase_lag  # noqa: E402
+
+__all__ += ["FREQUENCY_LABELS", "plot_daf", "plot_half_power", "plot_phase_lag"]
+
 # phase portraits and characteristic roots (issue 3)
 from ._stability import plot_phase, plot_roots  # noqa: E402, RUF100
 

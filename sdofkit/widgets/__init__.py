@@ -17,3 +17,28 @@ __all__ = [
     "is_static",
     "standin_animation",
 ]
+
+# forced vibration and logarithmic decrement explorers (issue 4)
+from ._forced import (
+    ForcedFrame,
+    forced_explorer_frame,
+    forced_explorer_summary,
+    forced_vibration_explorer,
+)
+from ._logdec import (
+    LogDecrementFrame,
+    log_decrement_explorer,
+    log_decrement_explorer_frame,
+    log_decrement_explorer_summary,
+)
+
+__all__ += [
+    "ForcedFrame",
+    "LogDecrementFrame",
+    "forced_explorer_frame",
+    "forced_explorer_summary",
+    "forced_vibration_explorer",
+    "log_decrement_explorer",
+    "log_decrement_explorer_frame",
+    "log_decrement_explorer_summary",
+]
