@@ -25,7 +25,7 @@ help:
 	@echo "make lab      set up the environment and open the course in JupyterLab"
 	@echo "make test     run every test (lint, unit, notebooks, book, browser)"
 	@echo "make book     build the static book into $(BOOK_OUT)"
-	@echo "make execute  re-run every notebook in place (after editing a lecture)"
+	@echo "make execute  re-run every notebook in place (NB=04_free_vibration for one)"
 	@echo "make bench    run the benchmark scripts and print their tables"
 
 # The environment is rebuilt only when pyproject.toml changes.
@@ -64,9 +64,14 @@ nbval: env
 	$(PYTEST) --nbval notebooks --nbval-sanitize-with tests/nbval_sanitize.cfg
 	$(PYTEST) tests/integration/test_notebook_figures.py
 
+# Widget state is dropped afterwards: stored, it would bloat the files and freeze sliders
+# in the book (nbclient's own store_widget_state=False trips over Output widgets).
+EXECUTE_NBS = $(or $(NB:%=notebooks/%.ipynb),$(wildcard notebooks/*.ipynb))
 execute: env
-	MPLBACKEND=module://matplotlib_inline.backend_inline $(BIN)/jupyter nbconvert --to notebook --execute --inplace \
-	  --ExecutePreprocessor.timeout=600 notebooks/*.ipynb
+	env -u MPLBACKEND -u SDOFKIT_STATIC $(BIN)/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.timeout=600 $(EXECUTE_NBS)
+	$(PY) -c 'import sys, nbformat; [(nb := nbformat.read(p, 4), nb.metadata.pop("widgets", None), \
+	  nbformat.write(nb, p)) for p in sys.argv[1:]]' $(EXECUTE_NBS)
 
 # MathJax, require.js and the widget manager come from the npm registry (locked versions)
 # and are copied beside the book, so that a built page needs no CDN.

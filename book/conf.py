@@ -65,6 +65,8 @@ html_theme_options = {
     "show_navbar_depth": 1,
     "home_page_in_toc": True,
 }
+# A fixed default colour mode (the theme logs a console error on a fresh profile otherwise).
+html_context = {"default_mode": "light"}
 html_last_updated_fmt = None
 html_show_sourcelink = False
 numfig = True

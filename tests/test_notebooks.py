@@ -50,6 +50,14 @@ def test_executed_in_order_without_errors_or_warnings(path):
             )
 
 
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_no_stored_widget_state(path):
+    """Widget state in a notebook would freeze sliders in the book and bloat the file."""
+    assert "widgets" not in load(path)["metadata"], (
+        f"{path.name}: run `make execute NB={path.stem}` (it does not store widget state)"
+    )
+
+
 @pytest.mark.parametrize("path", LECTURES, ids=lambda p: p.stem)
 def test_lecture_structure(path):
     cells = load(path)["cells"]

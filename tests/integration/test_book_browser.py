@@ -22,6 +22,8 @@ def open_page(browser, url):
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.on("request", lambda r: hosts.add(urlparse(r.url).hostname or r.url.split(":")[0]))
+    page.on("response", lambda r: errors.append(f"HTTP {r.status}: {r.url}") if r.status >= 400
+            else None)
     page.goto(url, wait_until="networkidle")
     return page, errors, hosts
 
@@ -63,8 +65,9 @@ def test_free_vibration_page_has_figures_and_a_working_standin(browser, book_url
         page.wait_for_timeout(300)
         anim.screenshot(path=str(artifacts / "book-standin-last-frame.png"))
         # A collapsed solution opens and its math is typeset.
-        details = page.locator("details").first
-        details.locator("summary").click()
+        summary = page.locator("summary", has_text="Solution 4.2")
+        details = page.locator("details", has=summary).first
+        summary.click()
         assert details.locator("mjx-container").count() > 0, "math in a solution is not typeset"
     finally:
         page.close()
