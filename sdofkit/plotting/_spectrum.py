@@ -110,6 +110,8 @@ def plot_convergence(
     >>> ax.get_lines()[0].get_label()
     'trapezoid, order ≈ 2.0'
     """
+    from matplotlib.ticker import NullFormatter
+
     steps, errors = np.asarray(steps, dtype=float), np.asarray(errors, dtype=float)
     order = np.polyfit(np.log(steps), np.log(errors), 1)[0]
     if "label" in kwargs:
@@ -117,6 +119,7 @@ def plot_convergence(
     ax = new_axes(ax)
     kwargs.setdefault("marker", "o")
     ax.loglog(steps, errors, **kwargs)
+    ax.xaxis.set_minor_formatter(NullFormatter())  # decades only: minor labels collide
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     return ax
