@@ -59,6 +59,7 @@ nb_ipywidgets_js = {"require.js": {}, "embed-amd.js": {}}
 
 html_theme = "sphinx_book_theme"
 html_title = "Dynamics of structures (SDOF)"
+html_favicon = "_static/favicon.svg"
 html_theme_options = {
     "show_toc_level": 2,
     "use_download_button": True,
