@@ -221,8 +221,8 @@ class TestDalembert:
     def test_box_car_force_balance(self):
         eq = eom.dalembert(examples.box_car())
         labels = [label for label, _ in eq.terms]
-        assert labels == ["inertial force of car", "elastic force of spring 1",
-                          "damping force of damper 1", "load p"]
+        assert labels == ["inertial force of car", "elastic force of spring",
+                          "damping force of damper", "load p"]
 
     def test_linked_bars_refused_with_the_reason(self):
         with pytest.raises(eom.DalembertNotApplicable,
@@ -249,6 +249,17 @@ class TestDalembert:
         model = examples.simple_pendulum().add_force(1, 0, 2 * theta, 0)
         with pytest.raises(eom.DalembertNotApplicable, match="does not turn with"):
             eom.dalembert(model)
+
+
+class TestLatexTerms:
+    def test_one_line_per_term(self):
+        text = eom.latex_terms(derive("box_car", "virtual_work"))
+        assert text.startswith(r"\begin{aligned}\text{inertial force of car} &: m \ddot{x}")
+        assert text.count(r" \\ ") == 3
+
+    def test_needs_terms(self):
+        with pytest.raises(ValueError, match="eq must be an EquationOfMotion with terms"):
+            eom.latex_terms(eom.EquationOfMotion(x.diff(t, 2) + x, x))
 
 
 class TestBadInput:

@@ -45,3 +45,10 @@ class TestPlotRoots:
 
         ax = plot_roots([sympy.I * sympy.sqrt(2), -sympy.I * sympy.sqrt(2)])
         np.testing.assert_allclose(ax.collections[0].get_offsets()[:, 1], [2**0.5, -(2**0.5)])
+
+    def test_shade_fills_a_wider_view(self):
+        ax = plot_roots([-1.0])
+        ax.set_xlim(-2.0, 5.0)
+        (shade,) = ax.patches
+        right_edge = shade.get_path().get_extents(shade.get_transform()).x1
+        assert right_edge >= ax.transData.transform((5.0, 0.0))[0]

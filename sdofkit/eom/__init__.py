@@ -22,6 +22,7 @@ name                       what it does
 :func:`to_first_order`     the numeric right-hand side f(t, y) for ``solve_ivp``
 :func:`simulate`           the (nonlinear) motion in time, as a :class:`~sdofkit.Response`
 :func:`latex`              LaTeX with dots for time derivatives
+:func:`latex_terms`        LaTeX of an equation's terms, element by element
 ``examples``               the named models of the lectures, with their textbook results
 =========================  ===============================================================
 """
@@ -29,7 +30,7 @@ name                       what it does
 from . import examples
 from ._analysis import Stability, equilibria, linearize, stability
 from ._dalembert import DalembertNotApplicable, dalembert
-from ._equation import EquationOfMotion, latex
+from ._equation import EquationOfMotion, latex, latex_terms
 from ._methods import lagrange, virtual_work
 from ._model import Model, coordinate, t
 from ._numeric import simulate, to_first_order
@@ -45,6 +46,7 @@ __all__ = [
     "examples",
     "lagrange",
     "latex",
+    "latex_terms",
     "linearize",
     "simulate",
     "stability",

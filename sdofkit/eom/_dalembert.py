@@ -137,7 +137,7 @@ def _moment_balance(model: Model, ox: sympy.Expr, oy: sympy.Expr, rate: sympy.Ex
         if isinstance(b, RigidBody):
             terms.append((f"inertial couple of {b.name}", rate * b.J * b.theta.diff(t, 2)))
         terms.append((f"moment of the weight of {b.name}", rate * b.m * model.g * arm_x))
-    terms += _elastic_terms(model)
+    terms += [(f"moment of the {label}", e) for label, e in _elastic_terms(model)]
     for e in model.elements:
         if isinstance(e, Force):
             arm = (e.x - ox) * e.Fy - (e.y - oy) * e.Fx

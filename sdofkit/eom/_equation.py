@@ -10,7 +10,7 @@ from sympy.physics.vector.printing import vlatex
 
 from ._elements import _check_coordinate, _sympify, t
 
-__all__ = ["EquationOfMotion", "latex", "tidy"]
+__all__ = ["EquationOfMotion", "latex", "latex_terms", "tidy"]
 
 
 def _derivatives(q: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
@@ -182,3 +182,35 @@ def latex(expr: object) -> str:
     if isinstance(expr, EquationOfMotion):
         expr = expr.equation
     return vlatex(expr, order="none")
+
+
+def latex_terms(eq: EquationOfMotion) -> str:
+    r"""LaTeX of the terms of an equation, one per line: what each element contributes.
+
+    Parameters
+    ----------
+    eq : EquationOfMotion
+        An equation from :func:`~sdofkit.eom.dalembert` or
+        :func:`~sdofkit.eom.virtual_work` (whose ``terms`` name the elements).
+
+    Returns
+    -------
+    str
+        An ``aligned`` block, ``	ext{label} &: term`` per line, then the sum ``= 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``eq`` is not an EquationOfMotion or has no terms.
+
+    Examples
+    --------
+    >>> from sdofkit import eom
+    >>> print(eom.latex_terms(eom.dalembert(eom.examples.box_car())))
+    \begin{aligned}\text{inertial force of car} &: m \ddot{x} \\ ...
+    """
+    if not isinstance(eq, EquationOfMotion) or not eq.terms:
+        raise ValueError("eq must be an EquationOfMotion with terms (from dalembert or "
+                         "virtual_work)")
+    rows = [rf"\text{{{label}}} &: {latex(term)}" for label, term in eq.terms]
+    return r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}"

@@ -62,8 +62,8 @@ def box_car() -> Model:
     m, c, k = _positive("m c k")
     x = coordinate("x")
     p = sympy.Function("p")(t)
-    return (Model(x).add_mass(m, x, 0, name="car").add_spring(k, x).add_damper(c, x)
-            .add_force(p, 0, x, 0, name="p"))
+    return (Model(x).add_mass(m, x, 0, name="car").add_spring(k, x, name="spring")
+            .add_damper(c, x, name="damper").add_force(p, 0, x, 0, name="p"))
 
 
 def box_car_with_weight() -> Model:
@@ -92,8 +92,8 @@ def box_car_with_weight() -> Model:
     m, c, k, g = _positive("m c k g")
     x = coordinate("x")
     p = sympy.Function("p")(t)
-    return (Model(x).add_mass(m, 0, -x, name="car").add_spring(k, x).add_damper(c, x)
-            .add_force(0, -p, 0, -x, name="p").add_gravity(g))
+    return (Model(x).add_mass(m, 0, -x, name="car").add_spring(k, x, name="spring")
+            .add_damper(c, x, name="damper").add_force(0, -p, 0, -x, name="p").add_gravity(g))
 
 
 def box_car_moving_support(relative: bool = True) -> Model:
@@ -126,10 +126,11 @@ def box_car_moving_support(relative: bool = True) -> Model:
     xg = sympy.Function("x_g")(t)
     if relative:
         x = coordinate("x")
-        return Model(x).add_mass(m, xg + x, 0, name="car").add_spring(k, x).add_damper(c, x)
+        return (Model(x).add_mass(m, xg + x, 0, name="car").add_spring(k, x, name="spring")
+                .add_damper(c, x, name="damper"))
     u = coordinate("u")
-    return (Model(u).add_mass(m, u, 0, name="car").add_spring(k, u - xg)
-            .add_damper(c, u - xg))
+    return (Model(u).add_mass(m, u, 0, name="car").add_spring(k, u - xg, name="spring")
+            .add_damper(c, u - xg, name="damper"))
 
 
 def hinged_bar() -> Model:

@@ -93,11 +93,12 @@ def plot_roots(roots: Iterable[complex], ax: Axes | None = None, **kwargs: Any) 
     ax = new_axes(ax)
     kwargs.setdefault("zorder", 3)
     ax.scatter(values.real, values.imag, **kwargs)
-    # Shade Re s > 0 out to the right edge of the autoscaled view, with 0 kept in view.
-    lo, hi = ax.get_xlim()
-    pad = 0.1 * max(hi - lo, 1e-9)
-    lo, hi = min(lo, -pad), max(hi, pad)
-    ax.axvspan(0.0, hi, color="tab:red", alpha=0.08, lw=0, zorder=0)
+    # A view that holds the roots and the imaginary axis, with Re s > 0 shaded to its edge.
+    lo, hi = min(values.real.min(initial=0.0), 0.0), max(values.real.max(initial=0.0), 0.0)
+    width = max(hi - lo, 0.5 * np.abs(values.imag).max(initial=0.0), 1e-9)
+    lo, hi = lo - 0.25 * width, hi + 0.25 * width
+    # The shade runs far beyond the view, so that it still fills it if the caller widens it.
+    ax.axvspan(0.0, hi + 1e6 * width, color="tab:red", alpha=0.08, lw=0, zorder=0)
     ax.set_xlim(lo, hi)
     ax.axhline(0.0, color="0.6", lw=0.6, zorder=0)
     ax.axvline(0.0, color="0.6", lw=0.6, zorder=0)
