@@ -26,13 +26,13 @@ a₂ = det Φ and M = Φ + a₁·I, the output y = C·x obeys
     y_{i} + a_1 y_{i-1} + a_2 y_{i-2} = C\Gamma_1 p_i + C(\Gamma_0 + M\Gamma_1)p_{i-1}
     + C M \Gamma_0\,p_{i-2},
 
-and its initial state is ``zi = [C·w, C·M·w]`` with w = x₀ − Γ₁·p₀. Both outputs share the
-denominator, so the load is filtered once by 1/a(z) and u and u̇ follow as 3-tap FIR filters
-of that. It reproduces the textbook recurrences step by step, to rounding: about 1e-13
-relative over 10⁵ steps at ωn·Δt = 0.06. With the poles very near z = 1 (ωn·Δt < 0.01, over
-600 steps per period) the rounding of a₁ = −2·e^{−ζωnΔt}·cos ωdΔt shows over long runs:
-after 10⁶ undamped steps at ωn·Δt = 0.0063, 1e-8 relative, where a loop stepping the state
-keeps 1e-11 (but runs 100× slower).
+and its initial state (``zi`` of lfilter's transposed direct form) is ``[C·w, C·M·w]`` with
+w = x₀ − Γ₁·p₀, which makes y₀ = C·x₀ exactly. One filter runs per output (u and u̇). This
+reproduces the textbook recurrences step by step, to rounding: about 1e-13 relative over
+10⁵ steps at ωn·Δt = 0.06. With the poles very near z = 1 (ωn·Δt < 0.01, more than 600 steps
+per period) the rounding of a₁ = −2·e^{−ζωnΔt}·cos ωdΔt shows over long runs: after 10⁶
+undamped steps at ωn·Δt = 0.0063, about 1e-8 relative, where a loop stepping the state keeps
+1e-11 (but runs 100× slower).
 """
 
 from __future__ import annotations
@@ -41,8 +41,7 @@ import math
 from typing import Literal
 
 import numpy as np
-from scipy.linalg import expm
-from scipy.signal import lfilter, lfiltic
+from scipy.signal import lfilter
 
 from ._validation import positive
 from .system import SDOF
@@ -113,23 +112,47 @@ def stability_limit(system: SDOF, method: str) -> float:
     return _STABILITY.get(method, math.inf) * system.Tn
 
 
+def _expm(a: np.ndarray, terms: int = 16) -> np.ndarray:
+    """Matrix exponential of a stack of small matrices: Taylor series, scaling and squaring.
+
+    Written here because :func:`scipy.linalg.expm` of a 4×4 spends about 1 ms starting its
+    BLAS threads on a machine with 2 cores (9 µs with one thread, measured), which would
+    dominate a 10⁵-sample response or a 300-oscillator spectrum. Each matrix is scaled by
+    2^−s to a norm <= 1/2, where 16 terms of the series leave a remainder below 1e-19,
+    then squared s times. The tests compare it with scipy.linalg.expm.
+    """
+    norm = np.abs(a).sum(axis=-1).max(axis=-1)
+    s = np.ceil(np.log2(np.maximum(norm, 1e-300) / 0.5)).clip(0).astype(int)
+    scaled = a / (2.0**s)[..., np.newaxis, np.newaxis]
+    result = np.broadcast_to(np.eye(a.shape[-1]), a.shape).copy()
+    term = result.copy()
+    for k in range(1, terms + 1):
+        term = term @ scaled / k
+        result += term
+    for i in range(int(s.max(initial=0))):
+        result = np.where((i < s)[..., np.newaxis, np.newaxis], result @ result, result)
+    return result
+
+
 def _exact_matrices(wn: np.ndarray, zeta: np.ndarray, dt: float | np.ndarray, m: float = 1.0):
-    """Φ, Γ₀, Γ₁ of the exact piecewise-linear step for arrays of ωn and ζ (batched expm)."""
+    """Φ, Γ₀, Γ₁ of the exact piecewise-linear step for arrays of ωn and ζ (batched)."""
     wn, zeta = np.broadcast_arrays(np.asarray(wn, float), np.asarray(zeta, float))
-    dt = np.broadcast_to(np.asarray(dt, float), wn.shape)
-    # State (u, u̇, q1, q2) in the step's own time s = τ/Δt; the load is q1 + s·q2 with
-    # q1 = p_i and q2 = p_{i+1} − p_i, so one exponential of this 4×4 block gives everything.
+    theta = wn * np.broadcast_to(np.asarray(dt, float), wn.shape)  # ωn·Δt
+    # In the step's own time s = τ/Δt and the scaled state (ωn·u, u̇, q1, q2/θ), with the
+    # load p/(m·ωn) = q1 + s·q2, the equation is z' = θ·N(ζ)·z: every entry of order θ,
+    # so the exponential keeps its digits however large or small ωn and Δt are.
     big = np.zeros((*wn.shape, 4, 4))
-    big[..., 0, 1] = dt
-    big[..., 1, 0] = -(wn**2) * dt
-    big[..., 1, 1] = -2.0 * zeta * wn * dt
-    big[..., 1, 2] = dt / m
-    big[..., 2, 3] = 1.0
-    e = expm(big)
-    phi = e[..., :2, :2]
-    gamma1 = e[..., :2, 3]
-    gamma0 = e[..., :2, 2] - gamma1
-    return phi, gamma0, gamma1
+    big[..., 0, 1] = big[..., 1, 2] = big[..., 2, 3] = theta
+    big[..., 1, 0] = -theta
+    big[..., 1, 1] = -2.0 * zeta * theta
+    e = _expm(big)
+    phi = e[..., :2, :2].copy()
+    phi[..., 0, 1] /= wn
+    phi[..., 1, 0] *= wn
+    back = np.stack([1.0 / (m * wn**2), 1.0 / (m * wn)], axis=-1)  # to u [m] and u̇ [m/s]
+    per_p = e[..., :2, 2] * back  # response to p_i held constant over the step
+    gamma1 = e[..., :2, 3] * (back / theta[..., np.newaxis])  # to the ramp p_{i+1} − p_i
+    return phi, per_p - gamma1, gamma1
 
 
 def _newmark_matrices(system: SDOF, dt: float, beta: float, gamma: float = 0.5):
@@ -296,15 +319,6 @@ def _filter_coefficients(phi, gamma0, gamma1) -> tuple[np.ndarray, np.ndarray, n
 def _run_filter(phi, gamma0, gamma1, x0: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, ...]:
     """Both components of x_i for i = 0..n−1, by lfilter (see the module's docstring)."""
     b, a, mid = _filter_coefficients(phi, gamma0, gamma1)
-    # Fast path: one all-pole filter w = p/a(z), then both outputs as 3-tap FIR filters of w.
-    # The past (w₋₁, w₋₂) that reproduces x0 solves a 2×2 system (x0 − Γ₁p₀ = Q·w_past).
-    q = np.stack([b[:, 1] - a[1] * b[:, 0], b[:, 2] - a[2] * b[:, 0]], axis=1)
-    if np.linalg.cond(q) < 1e8:
-        w_past = np.linalg.solve(q, x0 - b[:, 0] * p[0])
-        w, _ = lfilter([1.0], a, p, zi=lfiltic([1.0], a, w_past))
-        w = np.concatenate((w_past[::-1], w))
-        return np.convolve(w, b[0], "valid"), np.convolve(w, b[1], "valid")
-    # Q is singular for special steps (e.g. ωn·Δt = π undamped): one filter per output.
     w0 = x0 - gamma1 * p[0]
-    zi = np.stack([w0, mid @ w0], axis=1)
+    zi = np.stack([w0, mid @ w0], axis=1)  # row r: the initial state of output r
     return tuple(lfilter(b[row], a, p, zi=zi[row])[0] for row in (0, 1))

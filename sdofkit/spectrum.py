@@ -19,7 +19,7 @@ import numpy as np
 from scipy.signal import lfilter
 
 from ._validation import as_1d_finite, as_time_array, same_length
-from .integrators import _exact_matrices, _filter_coefficients
+from .integrators import _exact_matrices
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -129,8 +129,9 @@ def _peak(u: np.ndarray, p: np.ndarray, matrices, wn: float, zeta: float, dt: fl
     sampled = float(size.max())
     # Between samples |u| can exceed the larger end value by about (ωn·Δt)²/8 of the peak
     # in free vibration; look at both steps beside every sample within 8× that.
-    near = size >= sampled * (1.0 - min(1.0, (wn * dt) ** 2))
-    i = np.flatnonzero(near[:-1] | near[1:])
+    near = np.flatnonzero(size >= sampled * (1.0 - min(1.0, (wn * dt) ** 2)))
+    i = np.concatenate((near - 1, near))  # a step counted twice is only looked at twice
+    i = i[(i >= 0) & (i <= u.size - 2)]
     u0, u1, p0, p1 = u[i], u[i + 1], p[i], p[i + 1]
     # The state at the start of each step from the two displacements, then at its end.
     ends = np.empty((i.size, 6))
@@ -210,6 +211,7 @@ def response_spectrum(t: object, ag: object, periods: object, zetas: object) -> 
     steps = np.maximum(1, np.ceil(_MIN_STEPS_PER_PERIOD * dt / periods)).astype(int)
     zz, ww = np.meshgrid(zetas, wn, indexing="ij")
     phi, g0, g1 = _exact_matrices(ww, zz, dt / steps[np.newaxis, :])
+    b, a, zi = _u_filters(phi, g0, g1, -ag[0])
     sd = np.empty(zz.shape)
     loads = {1: -ag}
     for col, r in enumerate(steps):
@@ -218,9 +220,23 @@ def response_spectrum(t: object, ag: object, periods: object, zetas: object) -> 
             loads[r] = -np.interp(fine, t, ag)
         p = loads[r]
         for row in range(zetas.size):
+            u, _ = lfilter(b[row, col], a[row, col], p, zi=zi[row, col])
             mats = phi[row, col], g0[row, col], g1[row, col]
-            b, a, mid = _filter_coefficients(*mats)
-            w = -mats[2] * p[0]  # at rest: x0 − Γ₁·p₀ with x0 = 0
-            u, _ = lfilter(b[0], a, p, zi=[w[0], mid[0] @ w])
             sd[row, col] = _peak(u, p, mats, wn[col], zetas[row], dt / r)
     return ResponseSpectrum(periods, zetas, sd, wn * sd, wn * wn * sd)
+
+
+def _u_filters(phi: np.ndarray, g0: np.ndarray, g1: np.ndarray, p0: float):
+    """lfilter's b, a and zi of the displacement of every oscillator at once, from rest.
+
+    The same coefficients as ``integrators._filter_coefficients`` (row u), for stacks.
+    """
+    a1 = -(phi[..., 0, 0] + phi[..., 1, 1])
+    a2 = phi[..., 0, 0] * phi[..., 1, 1] - phi[..., 0, 1] * phi[..., 1, 0]
+    # Row u of M = Φ + a₁·I is (−Φ₁₁, Φ₀₁).
+    mid_u = np.stack([-phi[..., 1, 1], phi[..., 0, 1]], axis=-1)
+    b = np.stack([g1[..., 0], g0[..., 0] + g1[..., 0] * a1 + (phi[..., 0, :] * g1).sum(-1),
+                  (mid_u * g0).sum(-1)], axis=-1)
+    a = np.stack([np.ones_like(a1), a1, a2], axis=-1)
+    zi = -p0 * np.stack([g1[..., 0], (mid_u * g1).sum(-1)], axis=-1)  # x0 = 0: w = −Γ₁·p₀
+    return b, a, zi

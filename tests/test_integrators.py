@@ -236,3 +236,26 @@ class TestStepMatrices:
         t = np.arange(200_000) * 1e-3
         r = response(s, t, np.zeros_like(t), u0=1.0)
         assert np.max(np.abs(r.u - np.cos(2 * np.pi * t))) < 1e-8
+
+
+class TestExactMatricesAgainstScipy:
+    # The hand-written scaled exponential against scipy.linalg.expm of the plain block
+    # [[A·Δt, B·Δt, 0], [0, 0, 1], [0, 0, 0]], for systems far apart in ωn, ζ and Δt.
+    @pytest.mark.parametrize("wn", [1e-3, 1.0, 50.0, 3000.0])
+    @pytest.mark.parametrize("zeta", [0.0, 0.02, 1.0, 10.0])
+    @pytest.mark.parametrize("dt", [1e-5, 1e-2])
+    def test_matches_expm_of_the_block(self, wn, zeta, dt):
+        from scipy.linalg import expm
+
+        m = 2.0
+        block = np.zeros((4, 4))
+        block[0, 1], block[1, 0], block[1, 1] = dt, -(wn**2) * dt, -2 * zeta * wn * dt
+        block[1, 2], block[2, 3] = dt / m, 1.0
+        e = expm(block)
+        s = SDOF.from_wn_zeta(wn, zeta, m=m)
+        phi, g0, g1 = step_matrices(s, dt)
+        scale = np.array([[1.0, 1.0 / wn], [wn, 1.0]])  # u and u̇ in comparable units
+        # ωn·Δt up to 30 here: both exponentials carry rounding of ~1e-13 by then.
+        np.testing.assert_allclose(phi / scale, e[:2, :2] / scale, rtol=0, atol=1e-12)
+        for got, want in ((g1, e[:2, 3]), (g0, e[:2, 2] - e[:2, 3])):
+            np.testing.assert_allclose(got, want, rtol=1e-11, atol=1e-13 * np.abs(want).max())
