@@ -73,9 +73,15 @@ def as_1d_finite(name: str, values: object, *, min_size: int = 1) -> np.ndarray:
             f"{name} must hold at least {min_size} value{'s' if min_size > 1 else ''}, "
             f"got {array.size}"
         )
-    if not np.all(np.isfinite(array)):
-        bad = int(np.flatnonzero(~np.isfinite(array))[0])
-        raise ValueError(f"{name} must be finite, got {array[bad]} at index {bad}")
+    # One cheap pass: a sum is finite whenever every term is (only the rare overflow of a
+    # finite sum to inf sends finite data through the elementwise check below).
+    with np.errstate(over="ignore", invalid="ignore"):
+        total = array.sum()
+    if not np.isfinite(total):
+        finite = np.isfinite(array)
+        if not finite.all():
+            bad = int(np.flatnonzero(~finite)[0])
+            raise ValueError(f"{name} must be finite, got {array[bad]} at index {bad}")
     return array
 
 
@@ -89,7 +95,8 @@ def as_time_array(
     t = as_1d_finite(name, values, min_size=min_size)
     if t.size > 1:
         steps = np.diff(t)
-        if np.any(steps <= 0.0):
+        smallest, largest = steps.min(), steps.max()
+        if smallest <= 0.0:
             bad = int(np.flatnonzero(steps <= 0.0)[0])
             raise ValueError(
                 f"{name} must be strictly increasing, but {name}[{bad + 1}] = {t[bad + 1]} "
@@ -97,7 +104,7 @@ def as_time_array(
             )
         if uniform:
             dt = (t[-1] - t[0]) / (t.size - 1)
-            worst = float(np.max(np.abs(steps - dt)))
+            worst = float(max(largest - dt, dt - smallest))
             if worst > rtol * dt:
                 raise ValueError(
                     f"{name} must be uniformly spaced (steps equal within {rtol:g} relative), "
