@@ -37,7 +37,14 @@ __all__ = [
 
 # harmonic loading, measuring damping and loads (issue 4): sdofkit.harmonic, .damping, .loads
 from . import damping, loads
-from .harmonic import SteadyState, daf, harmonic_response, phase_angle, steady_state
+from .harmonic import (
+    SteadyState,
+    daf,
+    harmonic_response,
+    phase_angle,
+    quasi_static_limit,
+    steady_state,
+)
 
 __all__ += [
     "SteadyState",
@@ -46,6 +53,7 @@ __all__ += [
     "harmonic_response",
     "loads",
     "phase_angle",
+    "quasi_static_limit",
     "steady_state",
 ]
 

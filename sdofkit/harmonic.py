@@ -28,7 +28,14 @@ from .loads import harmonic as harmonic_load
 from .results import Response
 from .system import SDOF
 
-__all__ = ["SteadyState", "daf", "harmonic_response", "phase_angle", "steady_state"]
+__all__ = [
+    "SteadyState",
+    "daf",
+    "harmonic_response",
+    "phase_angle",
+    "quasi_static_limit",
+    "steady_state",
+]
 
 #: Above this amplification (ζ < 1/8 and β within about 13 % of 1) the response is computed
 #: in the resonant form, where the particular and homogeneous parts do not cancel.
@@ -152,6 +159,58 @@ def phase_angle(beta: object, zeta: object) -> float | np.ndarray:
     theta = np.arctan2(2.0 * zeta * beta, (1.0 - beta) * (1.0 + beta))
     theta = np.where((beta == 1.0) & (zeta == 0.0), 0.5 * math.pi, theta)
     return _scalar_or_array(theta)
+
+
+def quasi_static_limit(zeta: float, tolerance: float = 0.05) -> float:
+    r"""The largest β up to which a static analysis is good to within ``tolerance``.
+
+    The smallest β > 0 at which |D(β, ζ) − 1| reaches the tolerance: below it the
+    steady-state amplitude is the static u_st = p0/k within that relative error.
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio, ζ [-]; finite and >= 0.
+    tolerance : float, optional
+        Accepted relative error of the static answer, ε [-]; 0 < ε < 1. Default 0.05.
+
+    Returns
+    -------
+    float
+        β_qs [-]: the load is "slow" when ω <= β_qs·ωn, i.e. its period T >= Tn/β_qs.
+
+    Raises
+    ------
+    ValueError
+        If ζ is negative or not finite, or the tolerance is not in (0, 1).
+
+    Notes
+    -----
+    With x = β², D = 1 ± ε means x² − 2(1 − 2ζ²)x + 1 − (1 ± ε)⁻² = 0. For D = 1 + ε the
+    smaller root, x = c/(a + √(a² − c)) with a = 1 − 2ζ² and c = 1 − (1 + ε)⁻², exists
+    when a > 0 and a² >= c (light damping: D rises first); D = 1 − ε has one positive
+    root, a + √(a² − c'), with c' = 1 − (1 − ε)⁻² < 0 (D falls below 1 − ε beyond the
+    peak, or from the start when ζ >= 1/√2). β_qs is the square root of the smaller.
+
+    Examples
+    --------
+    Undamped, 5 %: 1/(1 − β²) = 1.05 gives β = √(1 − 1/1.05):
+
+    >>> from sdofkit import quasi_static_limit
+    >>> round(quasi_static_limit(0.0), 4), round((1 - 1 / 1.05) ** 0.5, 4)
+    (0.2182, 0.2182)
+    """
+    zeta = nonnegative("zeta", zeta)
+    tolerance = finite_scalar("tolerance", tolerance)
+    if not 0.0 < tolerance < 1.0:
+        raise ValueError(f"tolerance must satisfy 0 < tolerance < 1, got {tolerance}")
+    a = 1.0 - 2.0 * zeta * zeta
+    c_fall = 1.0 - (1.0 - tolerance) ** -2
+    roots = [a + math.sqrt(a * a - c_fall)]
+    c_rise = 1.0 - (1.0 + tolerance) ** -2
+    if a > 0.0 and a * a >= c_rise:
+        roots.append(c_rise / (a + math.sqrt(a * a - c_rise)))
+    return math.sqrt(min(roots))
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 import sdofkit as sk
-from sdofkit import SDOF, daf, harmonic_response, phase_angle, steady_state
+from sdofkit import SDOF, daf, harmonic_response, phase_angle, quasi_static_limit, steady_state
 
 
 def ivp(system, t, p0, omega, u0=0.0, v0=0.0, phase=0.0):
@@ -165,6 +165,24 @@ class TestPhaseAngle:
             phase_angle(-1.0, 0.1)
         with pytest.raises(ValueError, match="zeta must be finite and >= 0"):
             phase_angle(1.0, -0.1)
+
+
+class TestQuasiStaticLimit:
+    @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.2, 0.5, 0.6, 0.68, 0.7071, 0.9, 2.0])
+    @pytest.mark.parametrize("tolerance", [0.01, 0.05, 0.2])
+    def test_first_departure_on_a_fine_scan(self, zeta, tolerance):
+        # independent truth: the first β on a fine grid where |D − 1| exceeds the tolerance
+        beta = np.linspace(0.0, 3.0, 300_001)
+        with np.errstate(divide="ignore"):
+            d = 1.0 / np.sqrt((1 - beta**2) ** 2 + (2 * zeta * beta) ** 2)
+        first = beta[np.argmax(np.abs(d - 1.0) > tolerance)]
+        assert quasi_static_limit(zeta, tolerance) == pytest.approx(first, abs=2e-5)
+
+    def test_bad_input(self):
+        with pytest.raises(ValueError, match="tolerance must satisfy 0 < tolerance < 1"):
+            quasi_static_limit(0.1, 1.5)
+        with pytest.raises(ValueError, match="zeta must be >= 0"):
+            quasi_static_limit(-0.1)
 
 
 class TestSteadyState:

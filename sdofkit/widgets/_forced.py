@@ -228,7 +228,8 @@ class _ForcedView:
         (self.p_line,) = self.ax_p.plot([], [], color="C3", lw=1.8)
         (self.d_dot,) = self.ax_d.plot([], [], "o", color="k", ms=6, zorder=5)
         (self.p_dot,) = self.ax_p.plot([], [], "o", color="k", ms=6, zorder=5)
-        self.title = self.fig.suptitle("", fontsize=10)
+        # an axes title, not a suptitle: a figure-level animated artist is left out of savefig
+        self.title = self.ax_u.set_title("", fontsize=10)
         self.renderer = _FastPNG(self.fig, [self.u, self.u_ss, self.d_line, self.p_line,
                                             self.d_dot, self.p_dot, self.title])
 

@@ -190,7 +190,7 @@ class _LogDecrementView:
         self.ax_p.set_xlabel("cycle, n [-]")
         self.ax_p.set_ylabel("peak, u_n [m]")
         self.ax_p.legend(loc="lower left", fontsize=7)
-        self.title = self.fig.suptitle("", fontsize=10)
+        self.title = self.ax_u.set_title("", fontsize=9, loc="left")  # axes-level: see _forced
         self.renderer = _FastPNG(self.fig, [
             self.record, self.fitted, self.peaks, self.pair, self.cycle_peaks, self.true_line,
             self.pair_line, self.fit_line, self.title])
