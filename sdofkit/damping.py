@@ -38,11 +38,11 @@ __all__ = [
 Method = Literal["exact", "iterative", "approximate"]
 
 
-def _cycles(m: object) -> int:
-    if isinstance(m, bool) or not isinstance(m, int | np.integer) or m < 1:
-        raise ValueError(f"m (the number of cycles between the peaks) must be an integer >= 1, "
-                         f"got {m!r}")
-    return int(m)
+def _count(name: str, value: object) -> int:
+    """``value`` as an int >= 1, or ``ValueError`` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+    return int(value)
 
 
 def _check_peaks(u_n: object, u_n_m: object, m: object) -> tuple[float, float, int]:
@@ -52,7 +52,7 @@ def _check_peaks(u_n: object, u_n_m: object, m: object) -> tuple[float, float, i
             raise ValueError(f"{name} must be a positive peak (> 0), got {value}")
     if u_n_m > u_n:
         raise ValueError(f"the peaks must decay (u_n_m <= u_n), got u_n = {u_n}, u_n_m = {u_n_m}")
-    return u_n, u_n_m, _cycles(m)
+    return u_n, u_n_m, _count("m (the number of cycles between the peaks)", m)
 
 
 def log_decrement(u_n: float, u_n_m: float, m: int = 1) -> float:
@@ -94,7 +94,7 @@ def log_decrement(u_n: float, u_n_m: float, m: int = 1) -> float:
 
 
 def _check_delta(delta: object, m: object) -> tuple[float, int]:
-    return nonnegative("delta", delta), _cycles(m)
+    return nonnegative("delta", delta), _count("m (the number of cycles)", m)
 
 
 def zeta_iterates(delta: float, m: int = 1, n: int = 5) -> np.ndarray:
@@ -135,7 +135,7 @@ def zeta_iterates(delta: float, m: int = 1, n: int = 5) -> np.ndarray:
     array([0.        , 0.05006262, 0.04999984, 0.05      ])
     """
     delta, m = _check_delta(delta, m)
-    n = _cycles_count("n", n)
+    n = _count("n", n)
     r = delta / (2.0 * math.pi * m)
     if r >= 1.0:
         raise ValueError(
@@ -146,12 +146,6 @@ def zeta_iterates(delta: float, m: int = 1, n: int = 5) -> np.ndarray:
     for _ in range(n):
         zetas.append(r * math.sqrt(1.0 - zetas[-1] ** 2))
     return np.array(zetas)
-
-
-def _cycles_count(name: str, value: object) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
-    return int(value)
 
 
 def zeta_from_log_decrement(delta: float, m: int = 1, method: Method = "exact") -> float:

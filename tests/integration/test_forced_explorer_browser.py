@@ -1,0 +1,59 @@
+"""A student's session in a real browser with the forced-vibration explorer of chapter 5.
+
+Open the harmonic-loading lecture in JupyterLab (a copy of the notebooks in a temporary
+folder), run every cell, type ζ = 0.01 and β = 1 into the explorer's slider readouts, and
+read the DAF the explorer prints: at resonance D = 1/(2ζ) = 50, so the number shown must
+be 50 within 1 %. The figure must have been redrawn and no error shown. Screenshots go to
+``artifacts/lab-forced-*.png`` (git-ignored).
+"""
+
+from __future__ import annotations
+
+import re
+
+from .labharness import copy_notebooks, jupyterlab
+
+NOTEBOOK = "05_harmonic_loading.ipynb"
+SUMMARY = "code.sdofkit-summary"  # the line of numbers under the explorer
+FIGURE = ".widget-vbox img"  # the figure the explorer redraws
+ZETA, BETA = "ζ [-]", "β = ω/ωn [-]"  # the sliders' descriptions
+SHOWS = """([selector, zeta, beta]) => {
+    const text = document.querySelector(selector)?.textContent ?? "";
+    return text.includes(`ζ = ${zeta}`) && text.includes(`β = ${beta}`);
+}"""
+
+
+def test_forced_explorer_shows_daf_50_at_resonance(browser, tmp_path, artifacts):
+    root = copy_notebooks(tmp_path / "course")
+    with jupyterlab(root) as lab:
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        lab.open_notebook(page, NOTEBOOK)
+        lab.run_all(page)
+        lab.slider(page, ZETA).scroll_into_view_if_needed()
+        page.mouse.wheel(0, 400)  # bring the explorer's figure into the rendered window
+        try:
+            page.wait_for_selector(SUMMARY, state="attached", timeout=30_000)
+            page.wait_for_selector(FIGURE, state="attached", timeout=30_000)
+        except Exception:
+            page.screenshot(path=str(artifacts / "lab-forced-failed.png"))
+            raise
+        before = page.locator(FIGURE).first.get_attribute("src")
+        lab.set_slider(page, ZETA, 0.01)
+        lab.set_slider(page, BETA, 1)
+        try:
+            page.wait_for_function(SHOWS, arg=[SUMMARY, "0.010", "1.000"], timeout=30_000)
+        finally:
+            page.screenshot(path=str(artifacts / "lab-forced-resonance.png"))
+        text = page.locator(SUMMARY).first.inner_text()
+        shown = re.search(r"DAF = ([0-9.]+)", text)
+        assert shown, f"no DAF in the explorer's summary: {text!r}"
+        assert abs(float(shown.group(1)) / 50.0 - 1.0) <= 0.01, text
+        assert lab.slider(page, ZETA).locator(".widget-readout").inner_text() == "0.010"
+        assert lab.slider(page, BETA).locator(".widget-readout").inner_text() == "1.000"
+        assert page.locator(FIGURE).first.get_attribute("src") != before, "figure not redrawn"
+        assert not lab.error_outputs(page), lab.error_outputs(page)
+        assert page.locator(".jp-OutputArea-output[data-mime-type*='error']").count() == 0
+        assert not errors, errors
+        page.close()
