@@ -107,7 +107,7 @@ book-test: env
 	$(PYTEST) tests/integration/test_book_offline.py tests/integration/test_book_browser.py
 
 browser: env
-	$(PYTEST) tests/integration/test_lab_browser.py
+	$(PYTEST) tests/integration/test_lab_browser.py tests/integration/test_forced_explorer_browser.py
 
 bench: env
 	@for f in benchmarks/bench_*.py; do echo "== $$f"; $(PY) $$f; done

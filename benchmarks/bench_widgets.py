@@ -5,11 +5,11 @@ under 50 ms on the 2-core machine, so that dragging a slider feels live.
 
 Each update does what the live explorer's callback does, without the widget round trip:
 
-* forced vibration and logarithmic decrement: the frame function, ``view.draw`` (set_data
-  on the artists) and ``view.png()`` (the static parts kept, the moving artists blitted,
-  PNG encoded), which the callback hands to an ``ipywidgets.Image``;
-* free vibration: the frame function, ``view.draw`` and the PNG that ``display(fig)``
-  makes through IPython's inline formatter (``print_figure(..., bbox_inches="tight")``).
+the frame function, ``view.draw`` (set_data on the artists) and ``view.png()`` (the static
+parts kept, the moving artists blitted, PNG encoded), which the callback hands to an
+``ipywidgets.Image``. For comparison, the free-vibration explorer is also timed the way it
+worked first: a full redraw through IPython's inline formatter, as ``display(fig)`` does
+(``print_figure(..., bbox_inches="tight")``).
 
 Times on a shared machine are noisy; the ratio to a bare ``set_data`` + ``draw`` of one
 line on one axes, measured in the same run at the same n, is the number to compare.
@@ -88,6 +88,16 @@ def free(n: int) -> Callable[[float], object]:
 
     def update(zeta: float) -> bytes:
         view.draw(_free.free_explorer_frame(2 * math.pi, zeta, 0.01, 0.0, n=n))
+        return view.png()
+
+    return update
+
+
+def free_full_redraw(n: int) -> Callable[[float], object]:
+    view = _free._FreeView(0.01)
+
+    def update(zeta: float) -> bytes:
+        view.draw(_free.free_explorer_frame(2 * math.pi, zeta, 0.01, 0.0, n=n))
         return print_figure(view.fig, "png", bbox_inches="tight")
 
     return update
@@ -98,6 +108,7 @@ CASES = [  # name, builder, the slider swept
     ("forced_vibration_explorer, β", forced, np.linspace(0.5, 1.5, UPDATES + 1)),
     ("log_decrement_explorer, noise", logdec, np.linspace(0.0, 0.1, UPDATES + 1)),
     ("free_vibration_explorer, ζ", free, np.linspace(0.0, 0.5, UPDATES + 1)),
+    ("  same, full redraw (display(fig))", free_full_redraw, np.linspace(0.0, 0.5, UPDATES + 1)),
 ]
 
 

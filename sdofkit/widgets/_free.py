@@ -11,6 +11,7 @@ import numpy as np
 from .._validation import finite_scalar, nonnegative, positive
 from ..free import amplitude_phase, free_response
 from ..system import SDOF
+from ._render import _FastPNG
 from ._standin import is_static, standin_animation
 
 if TYPE_CHECKING:
@@ -149,6 +150,9 @@ class _FreeView:
         self.ax_s.set_xlabel("Re(s) [rad/s]")
         self.ax_s.set_ylabel("Im(s) [rad/s]")
         self.ax_s.set_title("roots, ζ from 0 to 2", fontsize=9)
+        self.title = self.ax_u.set_title("", fontsize=10)
+        self._wn: float | None = None
+        self._renderer: _FastPNG | None = None
 
     def draw(self, frame: FreeFrame) -> None:
         wn = frame.system.wn
@@ -156,15 +160,24 @@ class _FreeView:
         env = frame.envelope if frame.envelope is not None else np.full_like(frame.t, np.nan)
         self.env_hi.set_data(frame.t, env)
         self.env_lo.set_data(frame.t, -env)
-        self.ax_u.set_xlim(0.0, frame.t[-1])
-        self.ax_u.set_title(f"ζ = {frame.system.zeta:.3g} ({frame.system.regime})", fontsize=10)
-        # Each root traced separately as ζ goes from 0 to 2 (one branch per line).
-        locus = np.array([SDOF.from_wn_zeta(wn, z).poles for z in _LOCUS_ZETAS])
-        for line, branch in zip(self.locus, locus.T, strict=True):
-            line.set_data(branch.real, branch.imag)
+        self.title.set_text(f"ζ = {frame.system.zeta:.3g} ({frame.system.regime})")
         self.dots.set_offsets(np.column_stack([frame.poles.real, frame.poles.imag]))
-        self.ax_s.set_xlim(-4.0 * wn, 0.5 * wn)
-        self.ax_s.set_ylim(-1.3 * wn, 1.3 * wn)
+        if wn != self._wn:  # the locus and the limits depend on ωn only
+            self._wn = wn
+            self.ax_u.set_xlim(0.0, frame.t[-1])
+            # Each root traced separately as ζ goes from 0 to 2 (one branch per line).
+            locus = np.array([SDOF.from_wn_zeta(wn, z).poles for z in _LOCUS_ZETAS])
+            for line, branch in zip(self.locus, locus.T, strict=True):
+                line.set_data(branch.real, branch.imag)
+            self.ax_s.set_xlim(-4.0 * wn, 0.5 * wn)
+            self.ax_s.set_ylim(-1.3 * wn, 1.3 * wn)
+
+    def png(self) -> bytes:
+        """The figure as PNG, redrawing only what a slider moves (live explorer only)."""
+        if self._renderer is None:
+            moving = [self.line, self.env_hi, self.env_lo, self.dots, self.title]
+            self._renderer = _FastPNG(self.fig, moving)
+        return self._renderer.png()
 
 
 def free_vibration_explorer(
@@ -206,7 +219,6 @@ def free_vibration_explorer(
 
 def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: float) -> Any:
     import ipywidgets as w
-    from IPython.display import display
 
     style = {"description_width": "initial"}
     sliders = {
@@ -227,22 +239,20 @@ def _live(view: _FreeView, wn: float, zeta: float, u0: float, v0: float, u_max: 
     for s in sliders.values():
         s.style = style
         s.continuous_update = True
-    out = w.Output()
+    image = w.Image(format="png", layout={"width": "auto"})
     summary = w.HTML()
 
     def update(_change: object = None) -> None:
         frame = free_explorer_frame(**{k: s.value for k, s in sliders.items()})
         view.draw(frame)
-        summary.value = f"<code>{free_explorer_summary(frame)}</code>"
-        with out:
-            out.clear_output(wait=True)
-            display(view.fig)
+        image.value = view.png()
+        summary.value = f"<code class='sdofkit-summary'>{free_explorer_summary(frame)}</code>"
 
     for s in sliders.values():
         s.observe(update, names="value")
     update()
     box = w.VBox([w.HBox(list(sliders.values())[:2]), w.HBox(list(sliders.values())[2:]),
-                  out, summary])
+                  image, summary])
     box.sliders = sliders  # for tests and curious students: the sliders by name
     box.view = view
     return box

@@ -18,7 +18,7 @@ from ..damping import (
 )
 from ..free import free_response
 from ..system import SDOF
-from ._forced import _FastPNG
+from ._render import _FastPNG
 from ._standin import is_static, standin_animation
 
 __all__ = ["LogDecrementFrame", "log_decrement_explorer", "log_decrement_explorer_frame",
