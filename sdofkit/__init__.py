@@ -1,42 +1,33 @@
 """sdofkit: the single-degree-of-freedom toolkit behind the dynamics-of-structures course.
 
-One module per concept (see the course home page for the plan of the whole course):
+One module per concept, in the order of the course (the home page has the whole plan):
 
-============  ==========================================================================
-module        concept
-============  ==========================================================================
-``system``    :class:`SDOF`, the system m·ü + c·u̇ + k·u = p(t) and its derived quantities
-``free``      free vibration in closed form, amplitude and phase, energy
-``results``   :class:`Response`, the result of every time simulation
-``plotting``  plot helpers: data in, axes out
-``widgets``   live explorers for JupyterLab and their stand-ins for the static book
-============  ==========================================================================
+===============  ========================================================================
+module           concept (chapter)
+===============  ========================================================================
+``system``       :class:`SDOF`, the system m·ü + c·u̇ + k·u = p(t), derived quantities
+``results``      :class:`Response`, the result of every time simulation
+``loads``        harmonic, periodic, pulse and measured loads as functions of time (1, 7)
+``eom``          equations of motion with sympy: D'Alembert, virtual work, Lagrange;
+                 linearisation, equilibria, stability (2, 3)
+``free``         free vibration in closed form, amplitude and phase, energy (4)
+``harmonic``     harmonic loading: full response, steady state, DAF and phase (1, 5)
+``damping``      logarithmic decrement, free-decay fit, half-power bandwidth (6)
+``response``     impulse and step response, Duhamel, time stepping, ground motion (7, 8)
+``integrators``  the step matrices of the exact, Newmark and central-difference methods (7)
+``spectrum``     response spectra Sd, PSv, PSa (8)
+``records``      real ground-motion records shipped with the package (8)
+``plotting``     plot helpers: data in, axes out
+``widgets``      live explorers for JupyterLab and their stand-ins for the static book
+===============  ========================================================================
 
 Names follow the lecture's symbols (``wn`` for ωn in rad/s, ``fn`` in Hz, ``zeta`` for ζ,
 ``beta`` for β = ω/ωn); argument order is system, time (or frequency), excitation, initial
 conditions, options. Bad input raises ``ValueError`` naming the argument.
 """
 
-from . import plotting, widgets
+from . import damping, eom, integrators, loads, plotting, widgets
 from .free import amplitude_phase, free_response, mechanical_energy
-from .results import Response
-from .system import SDOF
-
-__version__ = "0.1.0"
-
-__all__ = [
-    "SDOF",
-    "Response",
-    "amplitude_phase",
-    "free_response",
-    "mechanical_energy",
-    "plotting",
-    "widgets",
-]
-# Each later chapter's module adds its public names below, in a block of its own.
-
-# harmonic loading, measuring damping and loads (issue 4): sdofkit.harmonic, .damping, .loads
-from . import damping, loads
 from .harmonic import (
     SteadyState,
     daf,
@@ -45,40 +36,40 @@ from .harmonic import (
     quasi_static_limit,
     steady_state,
 )
+from .records import ground_motion, load_el_centro, load_record
+from .response import duhamel, ground_response, impulse_response, response, step_response
+from .results import Response
+from .spectrum import ResponseSpectrum, response_spectrum
+from .system import SDOF
 
-__all__ += [
+__version__ = "0.1.0"
+
+__all__ = [
+    "SDOF",
+    "Response",
+    "ResponseSpectrum",
     "SteadyState",
+    "amplitude_phase",
     "daf",
     "damping",
-    "harmonic_response",
-    "loads",
-    "phase_angle",
-    "quasi_static_limit",
-    "steady_state",
-]
-
-# arbitrary loads, support motion and response spectra (issue 5): sdofkit.response,
-# .integrators, .spectrum, .records
-from . import integrators  # noqa: E402, RUF100
-from .records import ground_motion, load_el_centro, load_record  # noqa: E402, RUF100
-from .response import duhamel, ground_response, impulse_response, response, step_response  # noqa: E402, RUF100
-from .spectrum import ResponseSpectrum, response_spectrum  # noqa: E402, RUF100
-
-__all__ += [
-    "ResponseSpectrum",
     "duhamel",
+    "eom",
+    "free_response",
     "ground_motion",
     "ground_response",
+    "harmonic_response",
     "impulse_response",
     "integrators",
     "load_el_centro",
     "load_record",
+    "loads",
+    "mechanical_energy",
+    "phase_angle",
+    "plotting",
+    "quasi_static_limit",
     "response",
     "response_spectrum",
+    "steady_state",
     "step_response",
+    "widgets",
 ]
-
-# equations of motion, linearisation and stability (issue 3): sdofkit.eom
-from . import eom  # noqa: E402, RUF100
-
-__all__ += ["eom"]

@@ -2,43 +2,40 @@
 
 Each explorer ``*_explorer(...)`` returns an ipywidgets box with sliders in a live notebook,
 and a precomputed animation (see :func:`standin_animation`) when ``static=True`` or the
-environment variable ``SDOFKIT_STATIC`` is set, as when the static book is built.
+environment variable ``SDOFKIT_STATIC`` is set, as when the static book is built. Each has
+a pure ``*_frame`` function (everything drawn) and a ``*_summary`` (the numbers printed),
+both unit-tested; a slider update redraws only the artists that move.
 """
 
-from ._free import FreeFrame, free_explorer_frame, free_explorer_summary, free_vibration_explorer
-from ._standin import STATIC_ENV, is_static, standin_animation
-
-__all__ = [
-    "STATIC_ENV",
-    "FreeFrame",
-    "free_explorer_frame",
-    "free_explorer_summary",
-    "free_vibration_explorer",
-    "is_static",
-    "standin_animation",
-]
-
-# forced vibration and logarithmic decrement explorers (issue 4)
 from ._forced import (
     ForcedFrame,
     forced_explorer_frame,
     forced_explorer_summary,
     forced_vibration_explorer,
 )
+from ._free import FreeFrame, free_explorer_frame, free_explorer_summary, free_vibration_explorer
 from ._logdec import (
     LogDecrementFrame,
     log_decrement_explorer,
     log_decrement_explorer_frame,
     log_decrement_explorer_summary,
 )
+from ._standin import STATIC_ENV, is_static, standin_animation
 
-__all__ += [
+__all__ = [
+    "STATIC_ENV",
     "ForcedFrame",
+    "FreeFrame",
     "LogDecrementFrame",
     "forced_explorer_frame",
     "forced_explorer_summary",
     "forced_vibration_explorer",
+    "free_explorer_frame",
+    "free_explorer_summary",
+    "free_vibration_explorer",
+    "is_static",
     "log_decrement_explorer",
     "log_decrement_explorer_frame",
     "log_decrement_explorer_summary",
+    "standin_animation",
 ]
