@@ -95,6 +95,19 @@ def test_solutions_are_collapsible(path):
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_numbered_multiline_equations_render_in_the_book(path):
+    """Sphinx wraps a $$ block holding a line break in a split environment, where \\tag is
+    an error (MathJax shows it in red); such equations need \\begin{equation}...\\end{equation}."""
+    for cell in load(path)["cells"]:
+        if cell["cell_type"] != "markdown":
+            continue
+        for block in re.findall(r"\$\$(.*?)\$\$", source(cell), re.DOTALL):
+            assert not ("\\\\" in block and "\\tag" in block), (
+                f"{path.name}: use \\begin{{equation}} for this numbered equation:\n{block[:120]}"
+            )
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
 def test_cells_are_short_and_ignores_only_widgets(path):
     for cell in code_cells(load(path)):
         text = source(cell)

@@ -34,7 +34,7 @@ def test_page_renders_offline(browser, book_url, artifacts, name):
     try:
         has_math = page.locator("div.math, span.math").count() > 0
         if has_math:
-            page.wait_for_selector("mjx-container", timeout=20_000)
+            page.wait_for_selector("mjx-container", state="attached", timeout=20_000)
             assert page.locator("mjx-container").count() >= page.locator(
                 "div.math, span.math").count() * 0.9
             assert page.locator("mjx-merror").count() == 0, "MathJax could not parse a formula"
