@@ -17,9 +17,9 @@ Run: ``.venv/bin/python benchmarks/bench_response.py``
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
+from _timing import best_time
 from scipy.signal import lfilter, lsim
 
 from sdofkit import SDOF, duhamel, impulse_response, response
@@ -27,15 +27,6 @@ from sdofkit import SDOF, duhamel, impulse_response, response
 BRIDGE = SDOF(m=1 / 50, k=50.0, c=1 / 50)
 
 
-def best_time(func, repeats: int = 5) -> float:
-    """Best wall time of ``repeats`` calls [s], after one warm-up call."""
-    func()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def harmonic_from_rest(s: SDOF, t: np.ndarray, p0: float, omega: float) -> np.ndarray:

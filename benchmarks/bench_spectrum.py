@@ -20,9 +20,8 @@ Run: ``.venv/bin/python benchmarks/bench_spectrum.py``
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+from _timing import best_time
 
 from sdofkit import SDOF, ground_response, load_record, response_spectrum
 from sdofkit.integrators import _exact_matrices
@@ -32,14 +31,6 @@ PERIODS = np.geomspace(0.05, 10.0, 100)
 ZETAS = np.array([0.02, 0.05, 0.10])
 
 
-def best_time(func, repeats: int = 5) -> float:
-    func()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def reference_sd(t: np.ndarray, ag: np.ndarray, factor: int = 40) -> np.ndarray:
