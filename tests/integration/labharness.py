@@ -26,12 +26,12 @@ import shutil
 import subprocess
 import sys
 import time
-import urllib.request
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
-from .conftest import free_port
+from .conftest import free_port, wait_until_up
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 IPYTHON_PROFILE = NOTEBOOKS.parent / "book" / "ipython"
@@ -73,13 +73,17 @@ _LATENCY_PROBE = """(readout, img) => {
 # Records, in the page, whether the notebook's kernel has been busy since it was installed:
 # the execution indicator's data-status attribute, watched rather than polled, so that a
 # run shorter than a poll interval is still seen.
-_BUSY_PROBE = """(selector) => {
-    window.__sdofkitBusySeen = false;
-    const indicator = document.querySelector(selector);
-    if (!indicator) return;
-    new MutationObserver(() => {
-        if (indicator.dataset.status === "busy") window.__sdofkitBusySeen = true;
-    }).observe(indicator, {attributes: true, attributeFilter: ["data-status"]});
+# Run All marks every cell it queues with the prompt [*] at once, before the kernel takes
+# the first; this observer records it. (The kernel's busy status was watched before, but a
+# kernel that has just started also turns busy by itself, answering the page's first
+# requests: under load that was once taken for the run, and no cell ran.)
+_QUEUED_PROBE = """() => {
+    window.__sdofkitQueued = false;
+    const notebook = document.querySelector(".jp-Notebook");
+    const queued = () => [...notebook.querySelectorAll(".jp-InputPrompt")]
+        .some(p => p.textContent.includes("[*]"));
+    new MutationObserver(() => { if (queued()) window.__sdofkitQueued = true; })
+        .observe(notebook, {childList: true, characterData: true, subtree: true});
 }"""
 
 
@@ -100,17 +104,17 @@ class Lab:
 
         A click on "Run All Cells" does nothing while the notebook is not yet the current
         widget (the command is disabled then), which once left a CI run waiting for a slider
-        that was never drawn; so the kernel must be seen busy after the click (an observer
-        on the toolbar's execution indicator records it, however short the run), or the
-        menu is used again, up to ``attempts`` times.
+        that was never drawn; so a cell must be seen queued, its prompt [*], after the click
+        (an observer on the notebook records it, however short the run), or the menu is
+        used again, up to ``attempts`` times.
         """
         page.locator(".jp-Notebook").first.click()  # focus the notebook, not the file browser
         for attempt in range(1, attempts + 1):
-            page.evaluate(_BUSY_PROBE, IDLE.split("[")[0])
+            page.evaluate(_QUEUED_PROBE)
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
             try:
-                page.wait_for_function("window.__sdofkitBusySeen === true", timeout=15_000)
+                page.wait_for_function("window.__sdofkitQueued === true", timeout=15_000)
                 break
             except Exception:
                 page.keyboard.press("Escape")  # close the menu if it is still open
@@ -127,6 +131,18 @@ class Lab:
         while busy.count() and time.monotonic() < deadline:
             page.wait_for_timeout(500)
         page.wait_for_selector(IDLE, timeout=timeout)
+
+    def open_and_run(self, browser, name: str) -> tuple[Any, list[str]]:
+        """A new 1400 x 1000 page with notebook ``name`` open and all its cells run.
+
+        Returns the page and the list its uncaught script errors are appended to.
+        """
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        errors: list[str] = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        self.open_notebook(page, name)
+        self.run_all(page)
+        return page, errors
 
     def slider(self, page, description: str):
         label = page.locator(".widget-label", has_text=description)
@@ -260,15 +276,8 @@ def jupyterlab(root_dir: Path, start_timeout: float = 60.0,
         proc = subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + start_timeout
-        while True:
-            try:
-                with urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=2):
-                    break
-            except OSError:
-                if proc.poll() is not None or time.monotonic() > deadline:
-                    raise RuntimeError(f"JupyterLab did not start:\n{log.read_text()}") from None
-                time.sleep(0.3)
+        wait_until_up(f"{url}/api/status?token={token}", proc, log, start_timeout,
+                      "JupyterLab")
         yield Lab(url, token, log)
     finally:
         proc.terminate()
