@@ -16,7 +16,10 @@ import os
 import shutil
 import socket
 import statistics
+import subprocess
 import threading
+import time
+import urllib.request
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -45,6 +48,21 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def wait_until_up(url: str, proc: subprocess.Popen, log: Path, timeout: float,
+                  what: str) -> None:
+    """Poll ``url`` until it answers; raise with the server's ``log`` if ``proc`` exits first
+    or ``timeout`` [s] passes."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            with urllib.request.urlopen(url, timeout=2):
+                return
+        except OSError:
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"{what} did not start:\n{log.read_text()}") from None
+            time.sleep(0.3)
 
 
 def report_latency(name: str, latencies: list[float]) -> dict:

@@ -32,11 +32,7 @@ SHOWS = """([selector, zeta, beta]) => {
 def test_forced_explorer_shows_daf_50_at_resonance(browser, tmp_path, artifacts):
     root = copy_notebooks(tmp_path / "course")
     with jupyterlab(root) as lab:
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        lab.open_notebook(page, NOTEBOOK)
-        lab.run_all(page)
+        page, errors = lab.open_and_run(browser, NOTEBOOK)
         lab.wait_for_explorer(page, ZETA, (SUMMARY, FIGURE), artifacts / "lab-forced-failed.png",
                               scroll=400)  # the explorer's figure into the rendered window
         before = page.locator(FIGURE).first.get_attribute("src")

@@ -46,11 +46,7 @@ def test_yielding_explorer_redraws_fast(browser, tmp_path, artifacts):
     root.mkdir()
     nbformat.write(explorer_notebook(), root / NOTEBOOK)
     with jupyterlab(root) as lab:
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        lab.open_notebook(page, NOTEBOOK)
-        lab.run_all(page)
+        page, errors = lab.open_and_run(browser, NOTEBOOK)
         lab.wait_for_explorer(page, TN, (FIGURE,), artifacts / "lab-yielding-failed.png",
                               timeout=120_000)
         rows = {}

@@ -29,15 +29,13 @@ import secrets
 import shutil
 import subprocess
 import sys
-import time
-import urllib.request
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import psutil
 
-from ..conftest import ROOT, free_port, need
+from ..conftest import ROOT, free_port, need, wait_until_up
 
 VENV_BIN = Path(sys.executable).parent  # the lock's environment, which runs the tests
 PROXY_PACKAGE = ROOT / "tests" / "integration" / "hub"  # package.json, package-lock.json
@@ -263,15 +261,7 @@ def jupyterhub(root: Path, start_timeout: float = 60.0) -> Iterator[Hub]:
                                 start_new_session=True)
     hub = Hub(f"http://127.0.0.1:{port}", root, log, proc)
     try:
-        deadline = time.monotonic() + start_timeout
-        while True:
-            try:
-                with urllib.request.urlopen(f"{hub.url}/hub/api/", timeout=2):
-                    break
-            except OSError:
-                if proc.poll() is not None or time.monotonic() > deadline:
-                    raise RuntimeError(f"JupyterHub did not start:\n{log.read_text()}") from None
-                time.sleep(0.3)
+        wait_until_up(f"{hub.url}/hub/api/", proc, log, start_timeout, "JupyterHub")
         yield hub
     finally:
         _stop(hub)
