@@ -82,18 +82,31 @@ grade: env
 	$(COURSE) grade "$(SUBMITTED)" --assignments "$(DEST)" --out "$(OUT)"
 
 # Every part runs even when an earlier one fails; each reports its wall time, and the
-# target fails at the end if any part did. The part running is also written to
-# artifacts/make-test-part, so that a watcher can tell when the parts that keep one core
-# busy begin: .ci/run then runs the package's tests on its second Python beside them.
+# target fails at the end if any part did. lint, unit and nbval keep both cores busy, one
+# after the other. The parts after them keep about one core busy each (a book build
+# executes one notebook at a time; the browser and class tests wait on Chromium, servers
+# and kernels much of the time), so they run in TEST_LANES, side by side: the parts of a
+# lane in order (book-test reads what the book parts built). Every line a part prints
+# starts with its name, [book] say. The part a lane is on is also written to
+# artifacts/make-test-part, so that a watcher can tell when the parts that leave time on
+# a core begin: .ci/run then runs the package's tests on its second Python beside them.
 TEST_PARTS := lint unit nbval book book-student book-print book-test browser class
+TEST_FIRST := lint unit nbval
+TEST_LANES := book,book-student,book-print,book-test browser,class
+ARTIFACTS ?= artifacts
 test: env
-	@mkdir -p artifacts; failed=""; for part in $(TEST_PARTS); do \
-	  echo "$$part" > artifacts/make-test-part; \
-	  start=$$(date +%s); \
-	  if $(MAKE) --no-print-directory $$part; then status=passed; else status=FAILED; failed="$$failed $$part"; fi; \
-	  echo "== make $$part: $$status in $$(( $$(date +%s) - start )) s"; \
-	done; \
-	if [ -n "$$failed" ]; then echo "make test: failed:$$failed"; exit 1; fi; \
+	@mkdir -p $(ARTIFACTS); rm -f $(ARTIFACTS)/make-test-failed; \
+	prefix() { awk -v p="[$$1] " '{ print p $$0; fflush() }'; }; \
+	run() { echo "$$1" > $(ARTIFACTS)/make-test-part; start=$$(date +%s); \
+	  if $(MAKE) --no-print-directory $$1 2>&1 | prefix $$1; then status=passed; \
+	  else status=FAILED; echo "$$1" >> $(ARTIFACTS)/make-test-failed; fi; \
+	  echo "== make $$1: $$status in $$(( $$(date +%s) - start )) s"; }; \
+	for part in $(TEST_FIRST); do run $$part; done; \
+	for lane in $(TEST_LANES); do \
+	  ( for part in $${lane//,/ }; do run $$part; done ) & \
+	done; wait; \
+	if [ -s $(ARTIFACTS)/make-test-failed ]; then \
+	  echo "make test: failed: $$(tr '\n' ' ' < $(ARTIFACTS)/make-test-failed)"; exit 1; fi; \
 	echo "make test: every part passed"
 
 lint: env

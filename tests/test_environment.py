@@ -170,8 +170,41 @@ def test_course_script_runs_the_makefile_commands(part):
 
 
 def test_course_script_runs_the_parts_in_the_makefile_order():
-    parts = re.search(r"^TEST_PARTS := (.+)$", (ROOT / "Makefile").read_text(), re.M)[1]
-    assert list(course.PARTS) == parts.split()
+    assert list(course.PARTS) == _make_list("TEST_PARTS")
+
+
+def _make_list(name: str) -> list[str]:
+    return re.search(rf"^{name} := (.+)$", (ROOT / "Makefile").read_text(), re.M)[1].split()
+
+
+def test_make_test_runs_every_part_once_first_the_serial_ones_then_the_lanes():
+    parts, first = _make_list("TEST_PARTS"), _make_list("TEST_FIRST")
+    lanes = [lane.split(",") for lane in _make_list("TEST_LANES")]
+    assert first == parts[:len(first)]
+    assert sorted(first + [p for lane in lanes for p in lane]) == sorted(parts)
+    for lane in lanes:
+        assert lane == sorted(lane, key=parts.index), lane
+    (books,) = [lane for lane in lanes if "book-test" in lane]  # it reads what they built
+    assert {"book", "book-student", "book-print"} <= set(books[:books.index("book-test")])
+
+
+@needs_make
+def test_make_test_runs_on_after_a_failing_part_and_fails_at_the_end(tmp_path):
+    """Cheap targets for the parts: ``help`` passes, ``grade`` without arguments fails."""
+    done = subprocess.run(
+        ["make", "-o", f".venv/{course.STAMP}", "test", "TEST_FIRST=help",
+         "TEST_LANES=help,grade,help help", f"ARTIFACTS={tmp_path}"],
+        cwd=ROOT, capture_output=True, text=True, env=_own_make())
+    assert done.returncode != 0
+    lines = done.stdout.splitlines()
+    assert sum(re.fullmatch(r"== make help: passed in \d+ s", line) is not None
+               for line in lines) == 4, done.stdout
+    assert any(re.fullmatch(r"== make grade: FAILED in \d+ s", line) for line in lines)
+    assert "[grade] make grade SUBMITTED=folder DEST=folder [OUT=scores.csv]" in lines
+    assert all(line.startswith(("[help] ", "[grade] ", "== make ", "make test: "))
+               for line in lines), done.stdout
+    assert lines[-1].strip() == "make test: failed: grade"
+    assert (tmp_path / "make-test-failed").read_text().split() == ["grade"]
 
 
 @needs_make
