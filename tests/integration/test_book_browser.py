@@ -72,8 +72,11 @@ def test_page_renders_offline(browser, book_url, artifacts, name):
         assert not no_alt, f"images without alternative text: {no_alt}"
         shown = page.evaluate(VISIBLE_SEARCH)
         assert len(shown) == 1, f"search controls on screen: {shown}"
+        # For a reader to look over: a lecture whole, a reference page as it opens (a
+        # whole-page picture of a long page takes 1-5 s; 38 reference pages, 1-2 minutes).
         shot = name[:-5].replace("/", "-")
-        page.screenshot(path=str(artifacts / f"book-{shot}.png"), full_page=True)
+        page.screenshot(path=str(artifacts / f"book-{shot}.png"),
+                        full_page="/" not in name)
     finally:
         page.close()
     assert hosts <= {"127.0.0.1"}, f"requests left 127.0.0.1: {sorted(hosts)}"
