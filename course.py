@@ -32,6 +32,7 @@ installed.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import os
 import shlex
@@ -173,6 +174,34 @@ def lock_digest() -> str:
     return digest.hexdigest()
 
 
+#: Held while an environment's editable install of sdofkit runs (it writes sdofkit.egg-info
+#: into this folder): CI sets up two Pythons' environments at once, and the second waits here.
+SETUP_LOCK = Path(".sdofkit-setup.lock")
+SETUP_LOCK_STALE = 600.0  # s: a lock this old was left by a setup that was killed
+
+
+@contextlib.contextmanager
+def one_editable_install_at_a_time(lock: Path = SETUP_LOCK, poll: float = 0.5):
+    """Hold ``lock`` (created exclusively, so on every system) while the body runs."""
+    while True:
+        try:
+            fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+            break
+        except FileExistsError:
+            try:
+                if time.time() - lock.stat().st_mtime > SETUP_LOCK_STALE:
+                    lock.unlink()  # a killed setup's; the next try takes it
+                    continue
+            except FileNotFoundError:
+                continue
+            time.sleep(poll)
+    try:
+        yield
+    finally:
+        os.close(fd)
+        lock.unlink(missing_ok=True)
+
+
 def setup(r: Runner) -> None:
     """Create the environment and install exactly the lock into it, unless it is current."""
     if r.venv is None:
@@ -201,7 +230,11 @@ def setup(r: Runner) -> None:
     for number, (what, cmd) in enumerate(stages, 1):
         stage_start = time.monotonic()
         print(f"== [{number}/{len(stages)}] installing {what} ...", flush=True)
-        r.check(cmd, quiet_pip=True)
+        if what == "sdofkit" and not r.dry_run:
+            with one_editable_install_at_a_time():
+                r.check(cmd, quiet_pip=True)
+        else:
+            r.check(cmd, quiet_pip=True)
         if not r.dry_run:
             print(f"== [{number}/{len(stages)}] {what}: done in "
                   f"{time.monotonic() - stage_start:.0f} s", flush=True)

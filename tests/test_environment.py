@@ -20,6 +20,8 @@ import shlex
 import shutil
 import subprocess
 import sys
+import threading
+import time
 import tomllib
 from pathlib import Path
 
@@ -372,3 +374,30 @@ def test_the_book_prints_each_notebook_it_executes(capsys):
         "book: [2/3] 05_harmonic_loading: reusing the instructor's outputs ...",
         "book: [2/3] 05_harmonic_loading: done in 0 s",
     ], out
+
+
+def test_a_second_setup_waits_for_the_first_editable_install(tmp_path):
+    lock, order = tmp_path / "setup.lock", []
+
+    def second() -> None:
+        with course.one_editable_install_at_a_time(lock, poll=0.01):
+            order.append("second in")
+
+    with course.one_editable_install_at_a_time(lock):
+        thread = threading.Thread(target=second)
+        thread.start()
+        time.sleep(0.3)
+        order.append("first out")
+    thread.join(10)
+    assert order == ["first out", "second in"]
+    assert not lock.exists()
+
+
+def test_a_killed_setups_lock_is_taken_over(tmp_path):
+    lock = tmp_path / "setup.lock"
+    lock.write_text("")
+    old = time.time() - course.SETUP_LOCK_STALE - 60
+    os.utime(lock, (old, old))
+    with course.one_editable_install_at_a_time(lock, poll=0.01):
+        assert lock.exists() and lock.stat().st_mtime > old
+    assert not lock.exists()
