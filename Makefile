@@ -82,17 +82,22 @@ grade: env
 	$(COURSE) grade "$(SUBMITTED)" --assignments "$(DEST)" --out "$(OUT)"
 
 # Every part runs even when an earlier one fails; each reports its wall time, and the
-# target fails at the end if any part did. lint, unit and nbval keep both cores busy, one
-# after the other. The parts after them keep about one core busy each (a book build
-# executes one notebook at a time; the browser and class tests wait on Chromium, servers
-# and kernels much of the time), so they run in TEST_LANES, side by side: the parts of a
-# lane in order (book-test reads what the book parts built). Every line a part prints
-# starts with its name, [book] say. The part a lane is on is also written to
-# artifacts/make-test-part, so that a watcher can tell when the parts that leave time on
-# a core begin: .ci/run then runs the package's tests on its second Python beside them.
+# target fails at the end if any part did. TEST_FIRST run one after the other, then each
+# lane of TEST_LANES (parts joined by commas) runs its parts in order, the lanes side by
+# side; every line a part prints starts with its name, [book] say. By default there is one
+# lane: on CI's two cores, two lanes (the books then their tests, beside the browser then
+# the class tests) gained little (a whole CI run took 1,081 s, the one lane's before
+# 1,158 s), since the parts after nbval keep both cores busy much of the time, and one run
+# in three failed: a kernel the book started could not bind a port jupyter_client had
+# picked for it, which another process had taken in between (jupyter_client issue 487;
+# the browser tests' Chromium opens many connections). On a machine with more cores:
+# make test TEST_LANES="book,book-student,book-print,book-test browser,class".
+# The part a lane is on is written to artifacts/make-test-part, so that a watcher can
+# tell when the parts that leave time on a core begin: .ci/run then runs the package's
+# tests on its second Python beside them.
 TEST_PARTS := lint unit nbval book book-student book-print book-test browser class
 TEST_FIRST := lint unit nbval
-TEST_LANES := book,book-student,book-print,book-test browser,class
+TEST_LANES := book,book-student,book-print,book-test,browser,class
 ARTIFACTS ?= artifacts
 test: env
 	@mkdir -p $(ARTIFACTS); rm -f $(ARTIFACTS)/make-test-failed; \
