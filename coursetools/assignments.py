@@ -19,7 +19,8 @@ What is written to DEST:
 
 - ``release/NN_name.ipynb``: the student's notebook, self-checks ``grader.check("ex4_1")``
   after each answer cell, no solutions (the public tests travel in its metadata),
-  with the digest of the lecture it was built from: coursetools.releases);
+  with the digests of the lecture and of its answers.toml table it was built from:
+  coursetools.releases;
 - ``solved/NN_name.ipynb``: the same assignment answered with the course's solutions (the
   instructor's copy, with the rubrics);
 - ``autograder/NN_name.zip``: otter's autograder (the tests, public and hidden), which
@@ -351,7 +352,8 @@ def build_chapter(dest: Path, name: str, spec_path: Path = SPEC, nb: dict | None
         otter.assign.main(str(master), str(out), no_pdfs=True, no_run_tests=True)
         release = json.loads((out / "student" / path.name).read_text(encoding="utf-8"))
         lecture = nb if nb is not None else json.loads(path.read_text(encoding="utf-8"))
-        stamp(release, lecture, path.name)  # the lecture it was built from, by digest
+        table = tomllib.loads(spec_path.read_text(encoding="utf-8"))[name]
+        stamp(release, lecture, path.name, table)  # what it was built from, by digest
         (dest / "release" / path.name).write_text(json.dumps(release, indent=1), "utf-8")
         solved = nbformat.read(out / "autograder" / path.name, as_version=4)
         nbformat.write(_without_prompt_blocks(solved), dest / "solved" / path.name)

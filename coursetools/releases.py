@@ -1,12 +1,14 @@
 """Where a release notebook comes from: the digest of its lecture, recorded and compared.
 
 ``course.py assignments`` writes each ``release/NN_name.ipynb`` with the digest of the
-lecture notebook it was built from (``stamp``, in the release's metadata under
+lecture notebook it was built from and of the chapter's table in ``answers.toml`` (its
+answers, units and tolerances) (``stamp``, in the release's metadata under
 ``sdofkit-course``). ``course.py student-repo DEST --assignments ASG`` publishes those
 releases (self-checks, no solutions) as the student's lecture notebooks, and only when each
-was built from the very notebook of the commit it publishes (``release_notebooks``): a
-release built before a lecture changed would check a student's answers against the old
-lecture's values, so it is refused with a message to rebuild the assignments.
+was built from the very notebook and answer spec of the commit it publishes
+(``release_notebooks``): a release built before a lecture changed would check a student's
+answers against the old lecture's values, and one built before a tolerance changed with the
+old tolerance, so it is refused with a message to rebuild the assignments.
 
 Nothing here imports otter or runs a notebook: publishing stays as fast as without releases.
 """
@@ -23,7 +25,8 @@ REBUILD = ("rebuild the assignments from the notebooks of the commit published: 
 
 
 def source_digest(nb: dict) -> str:
-    """The SHA-256 of a notebook's content, whatever its JSON layout.
+    """The SHA-256 of a notebook's (or an answers.toml table's) content, whatever its JSON
+    layout.
 
     Parameters
     ----------
@@ -40,8 +43,9 @@ def source_digest(nb: dict) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def stamp(release: dict, source: dict, name: str) -> dict:
-    """Record in ``release``'s metadata the lecture it was built from (changed in place).
+def stamp(release: dict, source: dict, name: str, answers: dict) -> dict:
+    """Record in ``release``'s metadata the lecture and the answer spec it was built from
+    (changed in place).
 
     Parameters
     ----------
@@ -51,20 +55,23 @@ def stamp(release: dict, source: dict, name: str) -> dict:
         The lecture notebook it was built from, as JSON.
     name : str
         The lecture's file name, e.g. ``04_free_vibration.ipynb``.
+    answers : dict
+        The lecture's table of ``answers.toml`` (``tomllib``'s, as read).
 
     Returns
     -------
     dict
         ``release``, with ``metadata["sdofkit-course"] = {"source": "notebooks/<name>",
-        "source-sha256": <digest>}``.
+        "source-sha256": <digest>, "answers-sha256": <digest of the table>}``.
     """
     release["metadata"][KEY] = {"source": f"notebooks/{name}",
-                                "source-sha256": source_digest(source)}
+                                "source-sha256": source_digest(source),
+                                "answers-sha256": source_digest(answers)}
     return release
 
 
 def release_notebooks(assignments: Path, lectures: dict[str, dict],
-                      chapters: set[str]) -> dict[str, dict]:
+                      spec: dict[str, dict]) -> dict[str, dict]:
     """The releases of ``assignments`` for the student's repository, checked against the
     lectures they replace.
 
@@ -74,9 +81,9 @@ def release_notebooks(assignments: Path, lectures: dict[str, dict],
         The DEST of ``course.py assignments`` (its ``release/`` is read).
     lectures : dict
         File name -> the lecture notebook as JSON, at the commit being published.
-    chapters : set of str
-        The chapters with exercises to check (``answers.toml``'s tables, e.g.
-        ``04_free_vibration``): each must have its release.
+    spec : dict
+        ``answers.toml`` at the commit being published (``tomllib``'s), whose chapters
+        (``04_free_vibration``, ...) must each have a release built from that table.
 
     Returns
     -------
@@ -87,9 +94,10 @@ def release_notebooks(assignments: Path, lectures: dict[str, dict],
     ------
     ValueError
         If ``assignments/release`` is missing, lacks a chapter's release, or holds one that
-        was built from another version of its lecture (or without a recorded digest).
+        was built from another version of its lecture or of its table in ``answers.toml``
+        (or without a recorded digest).
     """
-    folder = Path(assignments) / "release"
+    folder, chapters = Path(assignments) / "release", set(spec)
     if not folder.is_dir():
         raise ValueError(f"--assignments must be the DEST of course.py assignments: "
                          f"{folder} is not a folder")
@@ -103,12 +111,14 @@ def release_notebooks(assignments: Path, lectures: dict[str, dict],
             raise ValueError(f"answers.toml names {chapter}, which the commit has no "
                              f"notebooks/{name} for")
         release = json.loads((folder / name).read_text(encoding="utf-8"))
-        recorded = release.get("metadata", {}).get(KEY, {}).get("source-sha256")
-        if recorded != source_digest(lectures[name]):
+        recorded = release.get("metadata", {}).get(KEY, {})
+        if (recorded.get("source-sha256") != source_digest(lectures[name])
+                or recorded.get("answers-sha256") != source_digest(spec[chapter])):
             stale.append(chapter)
         releases[name] = release
     if stale:
         raise ValueError(f"the releases of {', '.join(stale)} in {folder} were not built "
-                         f"from the lecture notebooks of the commit published (stale): "
+                         f"from the lecture notebooks and answers.toml of the commit published "
+                         f"(stale): "
                          f"{REBUILD}")
     return releases

@@ -133,8 +133,8 @@ def _releases(committed: dict[str, tuple[bytes, int]],
                 for path, (content, _) in committed.items()
                 if path.startswith(NOTEBOOKS + "/") and path.count("/") == 1
                 and path.endswith(".ipynb")}
-    chapters = set(tomllib.loads(committed[SPEC][0].decode("utf-8")))
-    return release_notebooks(assignments, lectures, chapters)
+    spec = tomllib.loads(committed[SPEC][0].decode("utf-8"))
+    return release_notebooks(assignments, lectures, spec)
 
 
 def student_files(source: Path = ROOT, rev: str = "HEAD",

@@ -93,9 +93,8 @@ def releases(srcdir: Path, assignments: Path) -> dict[str, dict]:
     spec.loader.exec_module(module)
     lectures = {p.name: json.loads(p.read_text(encoding="utf-8"))
                 for p in Path(srcdir).glob("*.ipynb")}
-    chapters = set(tomllib.loads((ROOT / "coursetools" / "answers.toml").read_text(
-        encoding="utf-8")))
-    return module.release_notebooks(Path(assignments), lectures, chapters)
+    spec = tomllib.loads((ROOT / "coursetools" / "answers.toml").read_text(encoding="utf-8"))
+    return module.release_notebooks(Path(assignments), lectures, spec)
 
 
 def _on_build_finished(app: Any, exception: Exception | None) -> None:

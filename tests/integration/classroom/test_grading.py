@@ -33,6 +33,7 @@ import math
 import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import nbformat
@@ -253,13 +254,17 @@ def self_study(dest, tmp_path_factory) -> Path:
 
 
 def test_the_student_repository_carries_the_releases(dest, self_study):
-    """Each lecture with exercises is its release, stamped with its lecture's digest; every
-    other file is the plain student's repository's; no solution reaches it."""
+    """Each lecture with exercises is its release, stamped with the digests of its lecture
+    and of its answers.toml table; every other file is the plain student's repository's;
+    no solution reaches it."""
     from coursetools.releases import KEY, source_digest
     from coursetools.student_repo import student_files
 
     from . import test_student_repo as plain_checks
 
+    tables = tomllib.loads(subprocess.run(
+        ["git", "-C", str(ROOT), "show", "HEAD:coursetools/answers.toml"],
+        capture_output=True, check=True, text=True).stdout)
     for name in SPEC:
         published = json.loads((self_study / "notebooks" / f"{name}.ipynb").read_text())
         release = json.loads((dest / "release" / f"{name}.ipynb").read_text())
@@ -268,6 +273,7 @@ def test_the_student_repository_carries_the_releases(dest, self_study):
             ["git", "-C", str(ROOT), "show", f"HEAD:notebooks/{name}.ipynb"],
             capture_output=True, check=True).stdout)
         assert published["metadata"][KEY]["source-sha256"] == source_digest(lecture), name
+        assert published["metadata"][KEY]["answers-sha256"] == source_digest(tables[name])
     lectures = {f"notebooks/{name}.ipynb" for name in SPEC}
     plain = student_files()
     assert set(plain) == set(plain_checks.git(self_study, "ls-files").split())
@@ -280,8 +286,9 @@ def test_the_student_repository_carries_the_releases(dest, self_study):
 
 
 def test_a_stale_or_incomplete_release_is_refused(dest, tmp_path):
-    """A lecture committed after the assignments were built, or a chapter without its
-    release: student-repo refuses, and says to rebuild the assignments."""
+    """A lecture committed after the assignments were built, a tolerance of its answers
+    changed since, or a chapter without its release: student-repo refuses, and says to
+    rebuild the assignments."""
     from coursetools.student_repo import student_files
 
     instructor = tmp_path / "instructor"
@@ -294,6 +301,21 @@ def test_a_stale_or_incomplete_release_is_refused(dest, tmp_path):
     subprocess.run(["git", "-C", str(instructor), "-c", "user.name=test", "-c",
                     "user.email=test@example.invalid", "commit", "--quiet", "-am",
                     "a lecture changes"], check=True)
+    with pytest.raises(ValueError, match=rf"releases of {SHORT} .*\(stale\): rebuild the "
+                                         "assignments"):
+        student_files(instructor, "HEAD", dest)
+    # The lecture as built, but a tolerance of its answers changed: stale too.
+    subprocess.run(["git", "-C", str(instructor), "reset", "--quiet", "--hard", "HEAD~1"],
+                   check=True)
+    student_files(instructor, "HEAD", dest)  # as built: accepted
+    spec = instructor / "coursetools" / "answers.toml"
+    text = spec.read_text(encoding="utf-8")
+    first = SPEC[SHORT][next(n for n, ex in SPEC[SHORT].items() if ex.auto)].answers[0].name
+    line = next(x for x in text.splitlines() if f'name = "{first}"' in x)
+    spec.write_text(text.replace(line, line.replace(" }", ", rtol = 0.5 }")), encoding="utf-8")
+    subprocess.run(["git", "-C", str(instructor), "-c", "user.name=test", "-c",
+                    "user.email=test@example.invalid", "commit", "--quiet", "-am",
+                    "a tolerance changes"], check=True)
     with pytest.raises(ValueError, match=rf"releases of {SHORT} .*\(stale\): rebuild the "
                                          "assignments"):
         student_files(instructor, "HEAD", dest)
