@@ -294,16 +294,20 @@ def test_a_stale_or_incomplete_release_is_refused(dest, tmp_path):
     instructor = tmp_path / "instructor"
     subprocess.run(["git", "clone", "--quiet", "--shared", str(ROOT), str(instructor)],
                    check=True)
+
+    def commit_and_refuse(message: str) -> None:
+        subprocess.run(["git", "-C", str(instructor), "-c", "user.name=test", "-c",
+                        "user.email=test@example.invalid", "commit", "--quiet", "-am",
+                        message], check=True)
+        with pytest.raises(ValueError, match=rf"releases of {SHORT} .*\(stale\): rebuild "
+                                             "the assignments"):
+            student_files(instructor, "HEAD", dest)
+
     path = instructor / "notebooks" / f"{SHORT}.ipynb"
     nb = nbformat.read(path, as_version=4)
     nb.cells.append(nbformat.v4.new_markdown_cell("A remark added after the build."))
     nbformat.write(nb, path)
-    subprocess.run(["git", "-C", str(instructor), "-c", "user.name=test", "-c",
-                    "user.email=test@example.invalid", "commit", "--quiet", "-am",
-                    "a lecture changes"], check=True)
-    with pytest.raises(ValueError, match=rf"releases of {SHORT} .*\(stale\): rebuild the "
-                                         "assignments"):
-        student_files(instructor, "HEAD", dest)
+    commit_and_refuse("a lecture changes")
     # The lecture as built, but a tolerance of its answers changed: stale too.
     subprocess.run(["git", "-C", str(instructor), "reset", "--quiet", "--hard", "HEAD~1"],
                    check=True)
@@ -313,12 +317,7 @@ def test_a_stale_or_incomplete_release_is_refused(dest, tmp_path):
     first = SPEC[SHORT][next(n for n, ex in SPEC[SHORT].items() if ex.auto)].answers[0].name
     line = next(x for x in text.splitlines() if f'name = "{first}"' in x)
     spec.write_text(text.replace(line, line.replace(" }", ", rtol = 0.5 }")), encoding="utf-8")
-    subprocess.run(["git", "-C", str(instructor), "-c", "user.name=test", "-c",
-                    "user.email=test@example.invalid", "commit", "--quiet", "-am",
-                    "a tolerance changes"], check=True)
-    with pytest.raises(ValueError, match=rf"releases of {SHORT} .*\(stale\): rebuild the "
-                                         "assignments"):
-        student_files(instructor, "HEAD", dest)
+    commit_and_refuse("a tolerance changes")
     partial = tmp_path / "partial"
     shutil.copytree(dest / "release", partial / "release")
     (partial / "release" / f"{SHORT}.ipynb").unlink()
