@@ -176,7 +176,7 @@ def lock_digest() -> str:
 
 #: Held while an environment's editable install of sdofkit runs (it writes sdofkit.egg-info
 #: into this folder): CI sets up two Pythons' environments at once, and the second waits here.
-SETUP_LOCK = Path(".sdofkit-setup.lock")
+SETUP_LOCK = ROOT / ".sdofkit-setup.lock"
 SETUP_LOCK_STALE = 600.0  # s: a lock this old was left by a setup that was killed
 
 
@@ -220,20 +220,18 @@ def setup(r: Runner) -> None:
     os.environ["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"  # the lock decides pip's version
     packages = sum(1 for line in Path(LOCK).read_text().splitlines()
                    if "==" in line and not line.lstrip().startswith("#"))
-    stages = (
-        ("pip", [*pip, "--constraint", LOCK, "pip"]),
-        (f"the lock ({packages} packages)", [*pip, "--requirement", LOCK]),
+    stages = (  # (what, command, whether it writes into this folder: one at a time)
+        ("pip", [*pip, "--constraint", LOCK, "pip"], False),
+        (f"the lock ({packages} packages)", [*pip, "--requirement", LOCK], False),
         # The package itself, editable so that the notebooks see the working copy. The lock
         # has installed its requirements and the build backend (setuptools) already.
-        ("sdofkit", [*pip, "--no-deps", "--no-build-isolation", "--editable", "."]),
+        ("sdofkit", [*pip, "--no-deps", "--no-build-isolation", "--editable", "."], True),
     )
-    for number, (what, cmd) in enumerate(stages, 1):
+    for number, (what, cmd, here) in enumerate(stages, 1):
         stage_start = time.monotonic()
         print(f"== [{number}/{len(stages)}] installing {what} ...", flush=True)
-        if what == "sdofkit" and not r.dry_run:
-            with one_editable_install_at_a_time():
-                r.check(cmd, quiet_pip=True)
-        else:
+        with one_editable_install_at_a_time() if here and not r.dry_run else \
+                contextlib.nullcontext():
             r.check(cmd, quiet_pip=True)
         if not r.dry_run:
             print(f"== [{number}/{len(stages)}] {what}: done in "

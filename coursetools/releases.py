@@ -88,7 +88,7 @@ def release_notebooks(assignments: Path, lectures: dict[str, dict],
     Returns
     -------
     dict
-        File name -> release notebook (JSON), for every chapter of ``chapters``.
+        File name -> release notebook (JSON), for every chapter of ``spec``.
 
     Raises
     ------
@@ -118,7 +118,6 @@ def release_notebooks(assignments: Path, lectures: dict[str, dict],
         releases[name] = release
     if stale:
         raise ValueError(f"the releases of {', '.join(stale)} in {folder} were not built "
-                         f"from the lecture notebooks and answers.toml of the commit published "
-                         f"(stale): "
-                         f"{REBUILD}")
+                         "from the lecture notebooks and answers.toml of the commit "
+                         f"published (stale): {REBUILD}")
     return releases

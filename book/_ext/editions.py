@@ -87,10 +87,10 @@ def releases(srcdir: Path, assignments: Path) -> dict[str, dict]:
     """File name -> release notebook of each lecture with exercises, checked against the
     notebooks of ``srcdir`` (``coursetools.releases.release_notebooks``: a stale or
     missing release raises ``ValueError``)."""
-    spec = importlib.util.spec_from_file_location(
+    found = importlib.util.spec_from_file_location(
         "releases", ROOT / "coursetools" / "releases.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = importlib.util.module_from_spec(found)
+    found.loader.exec_module(module)
     lectures = {p.name: json.loads(p.read_text(encoding="utf-8"))
                 for p in Path(srcdir).glob("*.ipynb")}
     spec = tomllib.loads((ROOT / "coursetools" / "answers.toml").read_text(encoding="utf-8"))

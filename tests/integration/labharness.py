@@ -70,20 +70,21 @@ _LATENCY_PROBE = """(readout, img) => {
 }"""
 
 
-# Records, in the page, whether the notebook's kernel has been busy since it was installed:
-# the execution indicator's data-status attribute, watched rather than polled, so that a
-# run shorter than a poll interval is still seen.
 # Run All marks every cell it queues with the prompt [*] at once, before the kernel takes
-# the first; this observer records it. (The kernel's busy status was watched before, but a
-# kernel that has just started also turns busy by itself, answering the page's first
-# requests: under load that was once taken for the run, and no cell ran.)
+# the first; this observer records it (watched rather than polled, so that a run shorter
+# than a poll interval is still seen) and then stops watching. The kernel's busy status
+# was watched before, but a kernel that has just started also turns busy by itself,
+# answering the page's first requests: under load that was once taken for the run, and
+# no cell ran.
 _QUEUED_PROBE = """() => {
     window.__sdofkitQueued = false;
     const notebook = document.querySelector(".jp-Notebook");
     const queued = () => [...notebook.querySelectorAll(".jp-InputPrompt")]
         .some(p => p.textContent.includes("[*]"));
-    new MutationObserver(() => { if (queued()) window.__sdofkitQueued = true; })
-        .observe(notebook, {childList: true, characterData: true, subtree: true});
+    const observer = new MutationObserver(() => {
+        if (queued()) { window.__sdofkitQueued = true; observer.disconnect(); }
+    });
+    observer.observe(notebook, {childList: true, characterData: true, subtree: true});
 }"""
 
 
